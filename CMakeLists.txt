@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.18)
+project(looping_pendulum C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(LP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LP_OPENMP "Parallel sweeps with OpenMP" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+add_compile_definitions(_DEFAULT_SOURCE)
+if(LP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode arkode nvecserial)
+# libcsv ships no pkg-config or CMake file.
+find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(CSV_LIBRARY csv REQUIRED)
+add_library(libcsv::csv UNKNOWN IMPORTED)
+set_target_properties(libcsv::csv PROPERTIES IMPORTED_LOCATION "${CSV_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${CSV_INCLUDE_DIR}")
+if(LP_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS C)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(reduced_model)
+add_subdirectory(multibody_model)
+add_subdirectory(compare)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,77 @@
+/* lp: the looping-pendulum harness. One executable, one subcommand per job. */
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "atomic_file.h"
+#include "cli_common.h"
+
+static void usage(FILE *out) {
+  fputs("usage: lp <command> [options]\n"
+        "\n"
+        "  reduced    --scenario FILE [--preset paper-code|paper|corrected] [--set s.k=v]...\n"
+        "             [--out traj.csv] [--json summary.json]\n"
+        "  multibody  --scenario FILE [--set s.k=v]... [--out traj.csv] [--json summary.json]\n"
+        "  compare    A.csv B.csv [--json report.json] [--plot fig.png] [--tol channel=value]...\n"
+        "  validate   [--scenario FILE] [--out-dir DIR] [--ablate]\n"
+        "  sweep      --vary key=start:stop:count[:log] ... [--model reduced|multibody|both]\n"
+        "  paper      [--out-dir DIR]\n"
+        "  bench      reduced|multibody|sweep [--out-dir DIR]\n"
+        "  keys       list every scenario key with its default\n"
+        "\n"
+        "Exit codes: 0 success, 1 a comparison exceeded its tolerances, 2 bad input,\n"
+        "3 the simulation failed.\n",
+        out);
+}
+
+static int cmd_keys(void) {
+  lp_scenario sc;
+  lp_scenario_default_script(&sc);
+  const char *section = "";
+  for (size_t i = 0; i < lp_key_count(); i++) {
+    const lp_key_def *k = lp_key_at(i);
+    if (strcmp(k->section, section) != 0) {
+      printf("%s[%s]\n", i ? "\n" : "", k->section);
+      section = k->section;
+    }
+    char value[64];
+    lp_key_format(&sc, k, value, sizeof value);
+    printf("%-20s = %-14s ; %s\n", k->name, value, k->doc);
+  }
+  return 0;
+}
+
+static void on_signal(int sig) {
+  lp_atomic_abort_all();
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+int main(int argc, char **argv) {
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  if (argc < 2) {
+    usage(stderr);
+    return 2;
+  }
+  const char *cmd = argv[1];
+  if (strcmp(cmd, "-h") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "help") == 0) {
+    usage(stdout);
+    return 0;
+  }
+  struct {
+    const char *name;
+    int (*run)(int, char **);
+  } commands[] = {
+      {"reduced", lp_cmd_reduced},
+  };
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    if (strcmp(cmd, commands[i].name) == 0)
+      return commands[i].run(argc - 1, argv + 1);
+  if (strcmp(cmd, "keys") == 0)
+    return cmd_keys();
+  fprintf(stderr, "lp: error: unknown command '%s'\n", cmd);
+  usage(stderr);
+  return 2;
+}

@@ -1,0 +1,23 @@
+/* Output files appear whole or not at all: written under a temporary name in
+ * the target's directory, then renamed over it. */
+#ifndef LP_ATOMIC_FILE_H
+#define LP_ATOMIC_FILE_H
+
+#include <stdio.h>
+
+#include "lp_error.h"
+
+typedef struct lp_atomic_file {
+  FILE *fp;
+  char path[4096];
+  char tmp_path[4096 + 16];
+} lp_atomic_file;
+
+int lp_atomic_open(lp_atomic_file *f, const char *path, lp_error *err);
+/* Flushes, syncs, closes and renames; on any failure removes the temporary. */
+int lp_atomic_commit(lp_atomic_file *f, lp_error *err);
+void lp_atomic_abort(lp_atomic_file *f);
+/* Removes every temporary still open (for signal handlers and exit paths). */
+void lp_atomic_abort_all(void);
+
+#endif

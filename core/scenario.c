@@ -1,0 +1,556 @@
+#include "scenario.h"
+
+#include <ini.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+static const char *const preset_names[] = {"paper-code", "paper", "corrected", NULL};
+static const char *const method_names[] = {"cvode", "cvode-bdf", "arkode-dp", NULL};
+static const char *const omega_names[] = {"constant", "theta_dot", NULL};
+static const char *const geometry_names[] = {"paper", "drape", NULL};
+static const char *const friction_names[] = {"fixed", "slip", NULL};
+static const char *const solver_names[] = {"quick", "step", NULL};
+
+#define OFF(field) offsetof(lp_scenario, field)
+
+static const lp_key_def keys[] = {
+    {"bobs", "m", LP_KEY_DOUBLE, OFF(light_mass), NULL, "light bob mass, kg"},
+    {"bobs", "M", LP_KEY_DOUBLE, OFF(heavy_mass), NULL, "heavy bob mass, kg"},
+    {"string", "mass", LP_KEY_DOUBLE, OFF(string_mass), NULL, "total string mass Ms, kg"},
+    {"string", "linear_density", LP_KEY_DOUBLE, OFF(linear_density), NULL,
+     "lambda, kg/m (report eq. 21; the multibody chain uses mass)"},
+    {"string", "length", LP_KEY_DOUBLE, OFF(string_length), NULL, "total length, m"},
+    {"string", "radius", LP_KEY_DOUBLE, OFF(string_radius), NULL, "thickness radius, m"},
+    {"rod", "radius", LP_KEY_DOUBLE, OFF(rod_radius), NULL, "rod radius r_r, m"},
+    {"rod", "mu", LP_KEY_DOUBLE, OFF(mu), NULL, "kinetic friction coefficient"},
+    {"rod", "mu_static", LP_KEY_DOUBLE, OFF(mu_static), NULL, "static friction coefficient"},
+    {"release", "free_length", LP_KEY_DOUBLE, OFF(free_length), NULL,
+     "L, rod to light bob at release, m"},
+    {"release", "theta0", LP_KEY_DOUBLE, OFF(theta0), NULL,
+     "rad, from -y anticlockwise; wrap = pi + theta0"},
+    {"release", "theta_dot0", LP_KEY_DOUBLE, OFF(theta_dot0), NULL, "rad/s"},
+    {"release", "y0", LP_KEY_DOUBLE, OFF(y0), NULL, "heavy bob coordinate at release, m"},
+    {"release", "y_dot0", LP_KEY_DOUBLE, OFF(y_dot0), NULL, "heavy bob velocity at release, m/s"},
+    {"run", "t_end", LP_KEY_DOUBLE, OFF(t_end), NULL, "simulated time, s"},
+    {"run", "output_dt", LP_KEY_DOUBLE, OFF(output_dt), NULL, "output interval, s"},
+    {"run", "g", LP_KEY_DOUBLE, OFF(g), NULL, "gravity, m/s^2"},
+    {"reduced", "preset", LP_KEY_ENUM, OFF(reduced.preset), preset_names,
+     "paper-code | paper | corrected"},
+    {"reduced", "omega", LP_KEY_DOUBLE, OFF(reduced.omega), NULL,
+     "rad/s, constant omega of the script (omega_mode = constant)"},
+    {"reduced", "rtol", LP_KEY_DOUBLE, OFF(reduced.rtol), NULL, "relative tolerance"},
+    {"reduced", "atol", LP_KEY_DOUBLE, OFF(reduced.atol), NULL, "absolute tolerance"},
+    {"reduced", "method", LP_KEY_ENUM, OFF(reduced.method), method_names,
+     "cvode (Adams) | cvode-bdf | arkode-dp (Dormand-Prince 5(4), ode45's pair)"},
+    {"reduced", "omega_mode", LP_KEY_ENUM, OFF(reduced.sw.omega_mode), omega_names,
+     "switch: omega in eq. 21 is the constant omega or theta_dot"},
+    {"reduced", "exact_pi", LP_KEY_BOOL, OFF(reduced.sw.exact_pi), NULL,
+     "switch: pi in l (false: the script's 3.14159)"},
+    {"reduced", "wrap_geometry", LP_KEY_ENUM, OFF(reduced.sw.wrap_geometry), geometry_names,
+     "switch: paper (l = L + y - r(pi + theta)) | drape (l = L at release)"},
+    {"reduced", "friction_direction", LP_KEY_ENUM, OFF(reduced.sw.friction_direction),
+     friction_names, "switch: fixed (always e^{+mu sigma}) | slip (follows the slip)"},
+    {"reduced", "sticking", LP_KEY_BOOL, OFF(reduced.sw.sticking), NULL,
+     "switch: the heavy bob sticks when the static capstan holds it"},
+    {"reduced", "mu_divided_out", LP_KEY_BOOL, OFF(reduced.sw.mu_divided_out), NULL,
+     "switch: eq. 21 with mu divided out (finite at mu = 0)"},
+    {"reduced", "wound_free_length", LP_KEY_DOUBLE, OFF(reduced.wound_free_length), NULL,
+     "m, free length at which the light bob counts as wound onto the rod"},
+    {"reduced", "heavy_fixed", LP_KEY_BOOL, OFF(reduced.heavy_fixed), NULL,
+     "hold the heavy bob still (pendulum checks)"},
+    {"reduced", "max_steps", LP_KEY_LONG, OFF(reduced.max_steps), NULL,
+     "integrator step budget per output interval"},
+    {"multibody", "segments", LP_KEY_INT, OFF(multibody.segments), NULL, "capsules in the string"},
+    {"multibody", "dt", LP_KEY_DOUBLE, OFF(multibody.dt), NULL, "fixed step, s"},
+    {"multibody", "solver", LP_KEY_ENUM, OFF(multibody.solver), solver_names,
+     "quick (dWorldQuickStep) | step (dWorldStep)"},
+    {"multibody", "iterations", LP_KEY_INT, OFF(multibody.iterations), NULL,
+     "QuickStep iterations"},
+    {"multibody", "erp", LP_KEY_DOUBLE, OFF(multibody.erp), NULL, "joint error reduction"},
+    {"multibody", "cfm", LP_KEY_DOUBLE, OFF(multibody.cfm), NULL, "joint constraint force mixing"},
+    {"multibody", "contact_erp", LP_KEY_DOUBLE, OFF(multibody.contact_erp), NULL,
+     "contact error reduction"},
+    {"multibody", "contact_cfm", LP_KEY_DOUBLE, OFF(multibody.contact_cfm), NULL,
+     "contact constraint force mixing"},
+    {"multibody", "max_correcting_vel", LP_KEY_DOUBLE, OFF(multibody.max_correcting_vel), NULL,
+     "contact correcting velocity cap, m/s"},
+    {"multibody", "surface_layer", LP_KEY_DOUBLE, OFF(multibody.surface_layer), NULL,
+     "allowed contact penetration, m"},
+    {"multibody", "planar", LP_KEY_BOOL, OFF(multibody.planar), NULL,
+     "keep the string in the x-y plane (wraps lie on each other)"},
+    {"multibody", "contact_on_axis", LP_KEY_BOOL, OFF(multibody.contact_on_axis), NULL,
+     "apply contact forces on the string's centreline"},
+    {"multibody", "spin_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.spin_inertia_scale), NULL,
+     "factor on the segments' rotational inertia"},
+    {"multibody", "max_stretch", LP_KEY_DOUBLE, OFF(multibody.max_stretch), NULL,
+     "fail when the joint gaps exceed this fraction of the string length"},
+    {"multibody", "heavy_fixed", LP_KEY_BOOL, OFF(multibody.heavy_fixed), NULL,
+     "hold the heavy bob still (pendulum checks)"},
+    {"multibody", "rod_contact", LP_KEY_BOOL, OFF(multibody.rod_contact), NULL,
+     "collide the string with the rod"},
+};
+
+#define NKEYS (sizeof keys / sizeof keys[0])
+_Static_assert(NKEYS <= LP_MAX_KEYS, "raise LP_MAX_KEYS");
+
+size_t lp_key_count(void) { return NKEYS; }
+const lp_key_def *lp_key_at(size_t i) { return i < NKEYS ? &keys[i] : NULL; }
+
+const lp_key_def *lp_key_find(const char *section, const char *name, size_t *index) {
+  for (size_t i = 0; i < NKEYS; i++) {
+    if (strcmp(keys[i].section, section) == 0 && strcmp(keys[i].name, name) == 0) {
+      if (index)
+        *index = i;
+      return &keys[i];
+    }
+  }
+  return NULL;
+}
+
+static int section_known(const char *section) {
+  for (size_t i = 0; i < NKEYS; i++)
+    if (strcmp(keys[i].section, section) == 0)
+      return 1;
+  return 0;
+}
+
+const char *lp_preset_name(lp_preset p) { return preset_names[p]; }
+const char *lp_method_name(lp_method m) { return method_names[m]; }
+
+int lp_preset_parse(const char *name, lp_preset *out) {
+  for (int i = 0; preset_names[i]; i++) {
+    if (strcmp(preset_names[i], name) == 0) {
+      *out = (lp_preset)i;
+      return 0;
+    }
+  }
+  return -1;
+}
+
+static void defaults_common(lp_scenario *sc) {
+  memset(sc, 0, sizeof *sc);
+  sc->light_mass = 0.0039;
+  sc->heavy_mass = 0.030732; /* M/m = 7.88 */
+  sc->string_mass = 0.0004;
+  sc->linear_density = 0.00059;
+  sc->string_length = 0.67;
+  sc->string_radius = 0.0005;
+  sc->mu = 0.257;
+  sc->mu_static = 0.257;
+  sc->free_length = 0.5;
+  sc->g = 9.80665;
+  sc->output_dt = 0.001;
+  lp_reduced_config *rc = &sc->reduced;
+  rc->omega = 1.5;
+  rc->rtol = 1e-8;
+  rc->atol = 1e-8;
+  rc->method = LP_METHOD_CVODE;
+  rc->sw = (lp_reduced_switches){-1, -1, -1, -1, -1, -1};
+  rc->wound_free_length = 1e-3;
+  rc->max_steps = 500000;
+  lp_multibody_config *mb = &sc->multibody;
+  mb->segments = 120;
+  mb->dt = 2e-5;
+  mb->solver = LP_MB_STEP;
+  mb->iterations = 100;
+  mb->erp = 0.2;
+  mb->cfm = 1e-9;
+  mb->contact_erp = 0.2;
+  mb->contact_cfm = 1e-9;
+  mb->max_correcting_vel = 0.01;
+  mb->surface_layer = 1e-5;
+  mb->planar = 1;
+  mb->contact_on_axis = 1;
+  mb->spin_inertia_scale = 1.0;
+  mb->max_stretch = 0.05;
+  mb->heavy_fixed = 0;
+  mb->rod_contact = 1;
+}
+
+void lp_scenario_default_script(lp_scenario *sc) {
+  defaults_common(sc);
+  sc->rod_radius = 0.0003;
+  sc->theta0 = 1.57079632679; /* the script's literal */
+  sc->t_end = 0.3;
+  sc->reduced.preset = LP_PRESET_PAPER_CODE;
+}
+
+void lp_scenario_default_experiment(lp_scenario *sc) {
+  defaults_common(sc);
+  sc->rod_radius = 0.003;
+  sc->theta0 = -M_PI / 2; /* horizontal, string over the top of the rod: wrap pi/2 */
+  sc->t_end = 0.4;
+  sc->reduced.preset = LP_PRESET_CORRECTED;
+}
+
+void lp_reduced_resolve(lp_reduced_config *rc) {
+  lp_reduced_switches p;
+  switch (rc->preset) {
+  case LP_PRESET_PAPER_CODE:
+    p = (lp_reduced_switches){LP_OMEGA_CONSTANT, 0, LP_GEOMETRY_PAPER, LP_FRICTION_FIXED, 0, 0};
+    break;
+  case LP_PRESET_PAPER:
+    p = (lp_reduced_switches){LP_OMEGA_THETA_DOT, 1, LP_GEOMETRY_PAPER, LP_FRICTION_FIXED, 0, 0};
+    break;
+  default:
+    p = (lp_reduced_switches){LP_OMEGA_THETA_DOT, 1, LP_GEOMETRY_DRAPE, LP_FRICTION_SLIP, 1, 1};
+    break;
+  }
+  lp_reduced_switches *s = &rc->sw;
+  if (s->omega_mode < 0)
+    s->omega_mode = p.omega_mode;
+  if (s->exact_pi < 0)
+    s->exact_pi = p.exact_pi;
+  if (s->wrap_geometry < 0)
+    s->wrap_geometry = p.wrap_geometry;
+  if (s->friction_direction < 0)
+    s->friction_direction = p.friction_direction;
+  if (s->sticking < 0)
+    s->sticking = p.sticking;
+  if (s->mu_divided_out < 0)
+    s->mu_divided_out = p.mu_divided_out;
+}
+
+double lp_release_wrap(const lp_scenario *sc) { return M_PI + sc->theta0; }
+
+double lp_release_heavy_length(const lp_scenario *sc) {
+  return sc->string_length - sc->free_length - sc->rod_radius * lp_release_wrap(sc);
+}
+
+void lp_builder_init(lp_scenario_builder *b, lp_base base) {
+  memset(b, 0, sizeof *b);
+  if (base == LP_BASE_EXPERIMENT)
+    lp_scenario_default_experiment(&b->sc);
+  else
+    lp_scenario_default_script(&b->sc);
+}
+
+static void describe_origin(const lp_scenario_builder *b, size_t index, char *buf, size_t n) {
+  const lp_key_origin *o = &b->origin[index];
+  const lp_key_def *k = &keys[index];
+  if (o->from_set)
+    snprintf(buf, n, "--set %s.%s (argument %d)", k->section, k->name, o->line);
+  else if (o->file)
+    snprintf(buf, n, "%s:%d: [%s] %s", o->file, o->line, k->section, k->name);
+  else
+    snprintf(buf, n, "built-in default [%s] %s", k->section, k->name);
+}
+
+static void describe_place(lp_key_origin o, const char *section, const char *name, char *buf,
+                           size_t n) {
+  if (o.from_set)
+    snprintf(buf, n, "--set %s.%s (argument %d)", section, name, o.line);
+  else
+    snprintf(buf, n, "%s:%d: [%s] %s", o.file ? o.file : "?", o.line, section, name);
+}
+
+static int parse_bool(const char *v, int *out) {
+  static const char *const t[] = {"1", "true", "yes", "on", NULL};
+  static const char *const f[] = {"0", "false", "no", "off", NULL};
+  for (int i = 0; t[i]; i++)
+    if (strcasecmp(v, t[i]) == 0)
+      return *out = 1, 0;
+  for (int i = 0; f[i]; i++)
+    if (strcasecmp(v, f[i]) == 0)
+      return *out = 0, 0;
+  return -1;
+}
+
+int lp_builder_set_value(lp_scenario_builder *b, const char *section, const char *name,
+                         const char *value, lp_key_origin origin, lp_error *err) {
+  char where[700];
+  describe_place(origin, section, name, where, sizeof where);
+  size_t index;
+  const lp_key_def *k = lp_key_find(section, name, &index);
+  if (!k) {
+    if (!section_known(section))
+      return lp_fail(err, LP_BAD_INPUT, "%s: unknown section [%s]", where, section);
+    return lp_fail(err, LP_BAD_INPUT, "%s: unknown key '%s' in section [%s]", where, name,
+                   section);
+  }
+  char *field = (char *)&b->sc + k->offset;
+  while (*value == ' ' || *value == '\t')
+    value++;
+  if (*value == '\0')
+    return lp_fail(err, LP_BAD_INPUT, "%s: empty value", where);
+  switch (k->type) {
+  case LP_KEY_DOUBLE: {
+    char *end;
+    double v = strtod(value, &end);
+    while (*end == ' ' || *end == '\t')
+      end++;
+    if (end == value || *end != '\0')
+      return lp_fail(err, LP_BAD_INPUT, "%s: '%s' is not a number", where, value);
+    if (!isfinite(v))
+      return lp_fail(err, LP_BAD_INPUT, "%s: '%s' is not a finite number", where, value);
+    memcpy(field, &v, sizeof v);
+    break;
+  }
+  case LP_KEY_INT:
+  case LP_KEY_LONG: {
+    char *end;
+    long long v = strtoll(value, &end, 10);
+    while (*end == ' ' || *end == '\t')
+      end++;
+    if (end == value || *end != '\0')
+      return lp_fail(err, LP_BAD_INPUT, "%s: '%s' is not an integer", where, value);
+    if (k->type == LP_KEY_INT) {
+      if (v < -1000000000LL || v > 1000000000LL)
+        return lp_fail(err, LP_BAD_INPUT, "%s: %s is out of range", where, value);
+      int iv = (int)v;
+      memcpy(field, &iv, sizeof iv);
+    } else {
+      long lv = (long)v;
+      memcpy(field, &lv, sizeof lv);
+    }
+    break;
+  }
+  case LP_KEY_BOOL: {
+    int v;
+    if (parse_bool(value, &v) != 0)
+      return lp_fail(err, LP_BAD_INPUT, "%s: '%s' is not a boolean (true/false)", where, value);
+    memcpy(field, &v, sizeof v);
+    break;
+  }
+  case LP_KEY_ENUM: {
+    int found = -1;
+    for (int i = 0; k->choices[i]; i++)
+      if (strcmp(k->choices[i], value) == 0)
+        found = i;
+    if (found < 0) {
+      char list[256] = "";
+      for (int i = 0; k->choices[i]; i++) {
+        strncat(list, i ? ", " : "", sizeof list - strlen(list) - 1);
+        strncat(list, k->choices[i], sizeof list - strlen(list) - 1);
+      }
+      return lp_fail(err, LP_BAD_INPUT, "%s: '%s' is not one of: %s", where, value, list);
+    }
+    memcpy(field, &found, sizeof found);
+    break;
+  }
+  }
+  b->origin[index] = origin;
+  return LP_OK;
+}
+
+/* inih calls the reader once per line, so counting calls gives the line of the
+ * key being handled without rebuilding inih with INI_HANDLER_LINENO. */
+typedef struct file_reader {
+  FILE *fp;
+  int line;
+  lp_scenario_builder *b;
+  lp_error *err;
+  const char *path;
+} file_reader;
+
+static char *read_line(char *str, int num, void *stream) {
+  file_reader *r = stream;
+  char *s = fgets(str, num, r->fp);
+  if (s)
+    r->line++;
+  return s;
+}
+
+static int on_ini_key(void *user, const char *section, const char *name, const char *value) {
+  file_reader *r = user;
+  if (r->err->code != LP_OK)
+    return 1; /* keep the first error only */
+  lp_key_origin o = {r->b->file, r->line, 0};
+  if (name == NULL) /* a section start with no keys yet (INI_CALL_HANDLER_ON_NEW_SECTION) */
+    return 1;
+  return lp_builder_set_value(r->b, section, name, value, o, r->err) == LP_OK;
+}
+
+int lp_builder_load_file(lp_scenario_builder *b, const char *path, lp_error *err) {
+  FILE *fp = fopen(path, "r");
+  if (!fp)
+    return lp_fail(err, LP_BAD_INPUT, "%s: cannot read scenario file", path);
+  snprintf(b->file, sizeof b->file, "%s", path);
+  file_reader r = {fp, 0, b, err, path};
+  int rc = ini_parse_stream(read_line, &r, on_ini_key, &r);
+  fclose(fp);
+  if (err->code != LP_OK)
+    return err->code;
+  if (rc > 0)
+    return lp_fail(err, LP_BAD_INPUT, "%s:%d: malformed line (expected [section] or key = value)",
+                   path, rc);
+  if (rc < 0)
+    return lp_fail(err, LP_BAD_INPUT, "%s: cannot parse scenario file", path);
+  return LP_OK;
+}
+
+int lp_builder_set(lp_scenario_builder *b, const char *assignment, int position, lp_error *err) {
+  char buf[512];
+  if (strlen(assignment) >= sizeof buf)
+    return lp_fail(err, LP_BAD_INPUT, "--set (argument %d): assignment too long", position);
+  strcpy(buf, assignment);
+  char *eq = strchr(buf, '=');
+  char *dot = strchr(buf, '.');
+  if (!eq || !dot || dot > eq || dot == buf || dot + 1 == eq)
+    return lp_fail(err, LP_BAD_INPUT,
+                   "--set '%s' (argument %d): expected section.key=value", assignment, position);
+  *eq = '\0';
+  *dot = '\0';
+  lp_key_origin o = {NULL, position, 1};
+  return lp_builder_set_value(b, buf, dot + 1, eq + 1, o, err);
+}
+
+/* Physical rules. Each names the key whose value is out of range. */
+typedef struct checker {
+  lp_scenario_builder *b;
+  lp_error *err;
+} checker;
+
+static int reject(checker *c, const char *section, const char *name, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+static int reject(checker *c, const char *section, const char *name, const char *fmt, ...) {
+  size_t index = 0;
+  lp_key_find(section, name, &index);
+  char where[700], why[512];
+  describe_origin(c->b, index, where, sizeof where);
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(why, sizeof why, fmt, ap);
+  va_end(ap);
+  return lp_fail(c->err, LP_BAD_INPUT, "%s: %s", where, why);
+}
+
+int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
+  lp_scenario *sc = &b->sc;
+  checker c = {b, err};
+  lp_reduced_resolve(&sc->reduced);
+  const lp_reduced_config *rc = &sc->reduced;
+  const lp_multibody_config *mb = &sc->multibody;
+#define RULE(cond, sec, key, ...)                                                                  \
+  do {                                                                                             \
+    if (!(cond))                                                                                   \
+      return reject(&c, sec, key, __VA_ARGS__);                                                    \
+  } while (0)
+  RULE(sc->light_mass > 0, "bobs", "m", "light bob mass must be > 0 kg (got %g)", sc->light_mass);
+  RULE(sc->heavy_mass > 0, "bobs", "M", "heavy bob mass must be > 0 kg (got %g)", sc->heavy_mass);
+  RULE(sc->string_mass >= 0, "string", "mass", "string mass must be >= 0 kg (got %g)",
+       sc->string_mass);
+  RULE(sc->linear_density >= 0, "string", "linear_density",
+       "linear density must be >= 0 kg/m (got %g)", sc->linear_density);
+  RULE(sc->string_length > 0, "string", "length", "string length must be > 0 m (got %g)",
+       sc->string_length);
+  RULE(sc->string_radius > 0, "string", "radius", "string radius must be > 0 m (got %g)",
+       sc->string_radius);
+  RULE(sc->rod_radius > 0, "rod", "radius", "rod radius must be > 0 m (got %g)", sc->rod_radius);
+  RULE(sc->mu >= 0, "rod", "mu", "friction coefficient must be >= 0 (got %g)", sc->mu);
+  RULE(sc->mu_static >= 0, "rod", "mu_static", "static friction coefficient must be >= 0 (got %g)",
+       sc->mu_static);
+  RULE(sc->free_length > 0, "release", "free_length", "free length must be > 0 m (got %g)",
+       sc->free_length);
+  RULE(sc->free_length <= sc->string_length, "release", "free_length",
+       "free length %g m is longer than the string (%g m)", sc->free_length, sc->string_length);
+  if (lp_release_wrap(sc) >= 0)
+    RULE(lp_release_heavy_length(sc) >= 0, "release", "free_length",
+         "free length %g m plus the wrapped %g m exceeds the string length %g m",
+         sc->free_length, sc->rod_radius * lp_release_wrap(sc), sc->string_length);
+  RULE(sc->t_end > 0, "run", "t_end", "t_end must be > 0 s (got %g)", sc->t_end);
+  RULE(sc->output_dt > 0, "run", "output_dt", "output_dt must be > 0 s (got %g)", sc->output_dt);
+  RULE(sc->output_dt <= sc->t_end, "run", "output_dt", "output_dt %g s is larger than t_end %g s",
+       sc->output_dt, sc->t_end);
+  RULE(sc->t_end / sc->output_dt <= 1e7, "run", "output_dt",
+       "output_dt %g s gives more than 1e7 output rows over t_end %g s", sc->output_dt, sc->t_end);
+  RULE(sc->g >= 0, "run", "g", "g must be >= 0 m/s^2 (got %g)", sc->g);
+  RULE(rc->rtol > 0 && rc->rtol < 1, "reduced", "rtol", "rtol must be in (0, 1) (got %g)",
+       rc->rtol);
+  RULE(rc->atol > 0, "reduced", "atol", "atol must be > 0 (got %g)", rc->atol);
+  RULE(rc->wound_free_length >= 0 && rc->wound_free_length < sc->free_length, "reduced",
+       "wound_free_length", "wound_free_length must be in [0, free_length) (got %g)",
+       rc->wound_free_length);
+  RULE(rc->max_steps >= 1, "reduced", "max_steps", "max_steps must be >= 1 (got %ld)",
+       rc->max_steps);
+  if (rc->sw.wrap_geometry == LP_GEOMETRY_DRAPE)
+    RULE(lp_release_wrap(sc) >= 0, "release", "theta0",
+         "theta0 %g rad < -pi puts the light bob past the heavy side: the drape has no wrap",
+         sc->theta0);
+  RULE(mb->segments >= 2, "multibody", "segments", "segments must be >= 2 (got %d)", mb->segments);
+  RULE(mb->segments <= 100000, "multibody", "segments", "segments must be <= 100000 (got %d)",
+       mb->segments);
+  RULE(mb->dt > 0, "multibody", "dt", "dt must be > 0 s (got %g)", mb->dt);
+  RULE(mb->dt <= sc->output_dt, "multibody", "dt", "dt %g s is larger than output_dt %g s", mb->dt,
+       sc->output_dt);
+  RULE(mb->iterations >= 1, "multibody", "iterations", "iterations must be >= 1 (got %d)",
+       mb->iterations);
+  RULE(mb->erp > 0 && mb->erp <= 1, "multibody", "erp", "erp must be in (0, 1] (got %g)", mb->erp);
+  RULE(mb->cfm >= 0, "multibody", "cfm", "cfm must be >= 0 (got %g)", mb->cfm);
+  RULE(mb->contact_erp > 0 && mb->contact_erp <= 1, "multibody", "contact_erp",
+       "contact_erp must be in (0, 1] (got %g)", mb->contact_erp);
+  RULE(mb->contact_cfm >= 0, "multibody", "contact_cfm", "contact_cfm must be >= 0 (got %g)",
+       mb->contact_cfm);
+  RULE(mb->max_correcting_vel > 0, "multibody", "max_correcting_vel",
+       "max_correcting_vel must be > 0 m/s (got %g)", mb->max_correcting_vel);
+  RULE(mb->surface_layer >= 0, "multibody", "surface_layer", "surface_layer must be >= 0 m (got %g)",
+       mb->surface_layer);
+  RULE(mb->spin_inertia_scale > 0, "multibody", "spin_inertia_scale",
+       "spin_inertia_scale must be > 0 (got %g)", mb->spin_inertia_scale);
+  RULE(mb->max_stretch > 0, "multibody", "max_stretch", "max_stretch must be > 0 (got %g)",
+       mb->max_stretch);
+#undef RULE
+  *out = *sc;
+  return LP_OK;
+}
+
+void lp_key_format(const lp_scenario *sc, const lp_key_def *k, char *buf, size_t n) {
+  const char *field = (const char *)sc + k->offset;
+  switch (k->type) {
+  case LP_KEY_DOUBLE: {
+    double v;
+    memcpy(&v, field, sizeof v);
+    snprintf(buf, n, "%.12g", v);
+    break;
+  }
+  case LP_KEY_INT: {
+    int v;
+    memcpy(&v, field, sizeof v);
+    snprintf(buf, n, "%d", v);
+    break;
+  }
+  case LP_KEY_LONG: {
+    long v;
+    memcpy(&v, field, sizeof v);
+    snprintf(buf, n, "%ld", v);
+    break;
+  }
+  case LP_KEY_BOOL: {
+    int v;
+    memcpy(&v, field, sizeof v);
+    snprintf(buf, n, "%s", v < 0 ? "(preset)" : v ? "true" : "false");
+    break;
+  }
+  case LP_KEY_ENUM: {
+    int v;
+    memcpy(&v, field, sizeof v);
+    snprintf(buf, n, "%s", v < 0 ? "(preset)" : k->choices[v]);
+    break;
+  }
+  }
+}
+
+double lp_key_get_number(const lp_scenario *sc, const lp_key_def *k) {
+  const char *field = (const char *)sc + k->offset;
+  switch (k->type) {
+  case LP_KEY_DOUBLE: {
+    double v;
+    memcpy(&v, field, sizeof v);
+    return v;
+  }
+  case LP_KEY_LONG: {
+    long v;
+    memcpy(&v, field, sizeof v);
+    return (double)v;
+  }
+  default: {
+    int v;
+    memcpy(&v, field, sizeof v);
+    return v;
+  }
+  }
+}

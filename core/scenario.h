@@ -1,0 +1,158 @@
+/* The scenario: everything a run needs to know, fixed before the run starts and
+ * never changed by it (the model, in MuJoCo's sense). SI units throughout:
+ * kg, m, s, rad, N. Angles follow the report: theta is the light bob's string
+ * angle from the -y axis, anticlockwise positive; the wrap angle of the string
+ * on the rod is sigma = pi + theta (report eq. 20). */
+#ifndef LP_SCENARIO_H
+#define LP_SCENARIO_H
+
+#include <stddef.h>
+
+#include "lp_error.h"
+
+typedef enum { LP_PRESET_PAPER_CODE, LP_PRESET_PAPER, LP_PRESET_CORRECTED } lp_preset;
+
+typedef enum { LP_METHOD_CVODE, LP_METHOD_CVODE_BDF, LP_METHOD_ARKODE_DP } lp_method;
+
+typedef enum { LP_OMEGA_CONSTANT, LP_OMEGA_THETA_DOT } lp_omega_mode;
+typedef enum { LP_GEOMETRY_PAPER, LP_GEOMETRY_DRAPE } lp_wrap_geometry;
+typedef enum { LP_FRICTION_FIXED, LP_FRICTION_SLIP } lp_friction_direction;
+
+/* Assumption switches of the reduced model. Each is -1 until resolved: the
+ * preset supplies every switch the user did not set (lp_reduced_resolve). */
+typedef struct lp_reduced_switches {
+  int omega_mode;         /* lp_omega_mode: constant omega in eq. 21, or theta_dot */
+  int exact_pi;           /* 0: the script's 3.14159 in l; 1: pi */
+  int wrap_geometry;      /* lp_wrap_geometry: l = L + y - r(pi+theta), or from the release drape */
+  int friction_direction; /* lp_friction_direction: always e^{+mu sigma}, or following the slip */
+  int sticking;           /* 1: the heavy bob sticks when the static capstan holds it */
+  int mu_divided_out;     /* 1: eq. 21 with mu divided out, finite at mu = 0 */
+} lp_reduced_switches;
+
+typedef struct lp_reduced_config {
+  lp_preset preset;
+  lp_reduced_switches sw;
+  double omega;             /* rad/s, the script's constant in eq. 21 */
+  double rtol, atol;        /* integrator tolerances */
+  lp_method method;
+  double wound_free_length; /* m: free length at which the light bob counts as wound on */
+  int heavy_fixed;          /* 1: the heavy bob is held (pendulum checks) */
+  long max_steps;           /* integrator step budget per output interval */
+} lp_reduced_config;
+
+typedef enum { LP_MB_QUICKSTEP, LP_MB_STEP } lp_mb_solver;
+
+/* Multibody settings; see multibody_model/ for what each one does. */
+typedef struct lp_multibody_config {
+  int segments;               /* N capsules in the string */
+  double dt;                  /* s, fixed step */
+  lp_mb_solver solver;        /* dWorldQuickStep or dWorldStep */
+  int iterations;             /* QuickStep iterations */
+  double erp, cfm;            /* joint error reduction / constraint force mixing */
+  double contact_erp, contact_cfm;
+  double max_correcting_vel;  /* m/s, contact correcting velocity cap */
+  double surface_layer;       /* m, allowed contact penetration */
+  int planar;                 /* 1: motion kept in the x-y plane */
+  int contact_on_axis;        /* 1: contact force applied on the string's centreline */
+  double spin_inertia_scale;  /* multiplies the segments' rotational inertia */
+  double max_stretch;         /* fail when joint gaps sum beyond this fraction of length */
+  int heavy_fixed;            /* 1: the heavy bob is held (pendulum checks) */
+  int rod_contact;            /* 0: no string-rod collision (energy checks) */
+} lp_multibody_config;
+
+typedef struct lp_scenario {
+  /* [bobs] */
+  double light_mass; /* m, kg */
+  double heavy_mass; /* M, kg */
+  /* [string] */
+  double string_mass;    /* Ms, kg (report eq. 6) */
+  double linear_density; /* lambda, kg/m (report eq. 21) */
+  double string_length;  /* m, total */
+  double string_radius;  /* m, thickness radius */
+  /* [rod] */
+  double rod_radius; /* r_r, m */
+  double mu;         /* kinetic friction string-rod */
+  double mu_static;  /* static friction string-rod */
+  /* [release] */
+  double free_length; /* L, rod to light bob at release, m */
+  double theta0;      /* rad, report convention */
+  double theta_dot0;  /* rad/s */
+  double y0;          /* m, heavy bob coordinate at release */
+  double y_dot0;      /* m/s */
+  /* [run] */
+  double t_end;     /* s */
+  double output_dt; /* s */
+  double g;         /* m/s^2 */
+  lp_reduced_config reduced;
+  lp_multibody_config multibody;
+} lp_scenario;
+
+/* Which built-in scenario to start from when no file is given. */
+typedef enum { LP_BASE_SCRIPT, LP_BASE_EXPERIMENT } lp_base;
+
+/* The published MATLAB script's mass-ratio 7.88 setup (rod radius 0.0003 m,
+ * theta0 = +pi/2, preset paper-code). */
+void lp_scenario_default_script(lp_scenario *sc);
+/* The report's physical experiment (rod 0.003 m, theta0 = -pi/2, corrected). */
+void lp_scenario_default_experiment(lp_scenario *sc);
+
+/* Where a key's value came from, so that a rejection can name file, line, key. */
+typedef struct lp_key_origin {
+  const char *file; /* NULL: built-in default */
+  int line;         /* file line, or the --set argument's position */
+  int from_set;     /* 1: a --set argument */
+} lp_key_origin;
+
+typedef enum { LP_KEY_DOUBLE, LP_KEY_INT, LP_KEY_LONG, LP_KEY_BOOL, LP_KEY_ENUM } lp_key_type;
+
+typedef struct lp_key_def {
+  const char *section;
+  const char *name;
+  lp_key_type type;
+  size_t offset;                /* into lp_scenario */
+  const char *const *choices;   /* LP_KEY_ENUM: names, NULL-terminated */
+  const char *doc;              /* unit and meaning, one line */
+} lp_key_def;
+
+size_t lp_key_count(void);
+const lp_key_def *lp_key_at(size_t i);
+/* NULL when there is no such key. */
+const lp_key_def *lp_key_find(const char *section, const char *name, size_t *index);
+
+#define LP_MAX_KEYS 96
+
+/* A scenario being assembled from defaults, a file and --set overrides. */
+typedef struct lp_scenario_builder {
+  lp_scenario sc;
+  lp_key_origin origin[LP_MAX_KEYS];
+  char file[512]; /* the scenario file, kept for messages */
+} lp_scenario_builder;
+
+void lp_builder_init(lp_scenario_builder *b, lp_base base);
+/* Reads an INI file over the current values. Exit code 2 on any problem. */
+int lp_builder_load_file(lp_scenario_builder *b, const char *path, lp_error *err);
+/* Applies "section.key=value"; position is the argument's index for messages. */
+int lp_builder_set(lp_scenario_builder *b, const char *assignment, int position, lp_error *err);
+/* Sets one key from text; origin names where it came from. */
+int lp_builder_set_value(lp_scenario_builder *b, const char *section, const char *name,
+                         const char *value, lp_key_origin origin, lp_error *err);
+/* Resolves preset switches and checks every physical rule; fills *out. */
+int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err);
+
+/* Fills switches the user left unset from the preset. */
+void lp_reduced_resolve(lp_reduced_config *rc);
+const char *lp_preset_name(lp_preset p);
+int lp_preset_parse(const char *name, lp_preset *out);
+const char *lp_method_name(lp_method m);
+
+/* Formats one key's value as the INI text that would set it. */
+void lp_key_format(const lp_scenario *sc, const lp_key_def *k, char *buf, size_t n);
+/* Reads a key's value as a number (enums and bools as their index). */
+double lp_key_get_number(const lp_scenario *sc, const lp_key_def *k);
+
+/* Wrap angle of the release drape, pi + theta0 (report eq. 20). */
+double lp_release_wrap(const lp_scenario *sc);
+/* String on the heavy bob's side at release: length - L - r sigma0. */
+double lp_release_heavy_length(const lp_scenario *sc);
+
+#endif

@@ -1,0 +1,70 @@
+/* One small interface over the SUNDIALS integrators, one file each:
+ * integrator_cvode.c (Adams or BDF) and integrator_arkode_dp.c (explicit
+ * Dormand-Prince 5(4), the pair of MATLAB's ode45). Created once and reused
+ * across runs (ReInit), so sweeps and benchmarks pay no set-up per run. */
+#ifndef LP_INTEGRATOR_H
+#define LP_INTEGRATOR_H
+
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+#include <sundials/sundials_nonlinearsolver.h>
+
+#include "lp_error.h"
+#include "scenario.h"
+
+typedef int (*lp_ode_rhs)(double t, const double *y, double *dy, void *user);
+typedef int (*lp_ode_roots)(double t, const double *y, double *g, void *user);
+
+typedef struct lp_integrator_problem {
+  int n;              /* state size */
+  lp_ode_rhs rhs;
+  lp_ode_roots roots; /* NULL: none */
+  int nroots;
+  const int *root_directions; /* +1 rising, -1 falling, 0 both */
+  void *user;
+  double rtol, atol;
+  long max_steps;     /* per advance call */
+} lp_integrator_problem;
+
+typedef struct lp_integrator {
+  lp_method method;
+  SUNContext ctx;
+  N_Vector y;
+  void *mem;
+  SUNNonlinearSolver nls;
+  SUNMatrix jac;
+  SUNLinearSolver ls;
+  lp_integrator_problem prob;
+  int nroots_set;
+  char message[512]; /* the last diagnosis SUNDIALS reported */
+  const struct lp_integrator_ops *ops;
+} lp_integrator;
+
+enum { LP_ADVANCE_REACHED, LP_ADVANCE_ROOT };
+
+typedef struct lp_integrator_ops {
+  const char *name;
+  /* Creates the solver memory on first use, else re-initialises it. */
+  int (*start)(lp_integrator *ig, double t0, const double *y0, lp_error *err);
+  /* Integrates towards tout; stops early at a root. */
+  int (*advance)(lp_integrator *ig, double tout, double *t, int *status, int *roots_found,
+                 lp_error *err);
+  void (*stats)(lp_integrator *ig, long *steps, long *rhs_evals);
+  void (*free_mem)(lp_integrator *ig);
+} lp_integrator_ops;
+
+extern const lp_integrator_ops lp_integrator_cvode;
+extern const lp_integrator_ops lp_integrator_arkode_dp;
+
+/* SUNContext and vector; the method's memory is made by start(). */
+int lp_integrator_create(lp_integrator *ig, int n, lp_error *err);
+/* Points the integrator at a problem and a method, then starts it at (t0, y0). */
+int lp_integrator_start(lp_integrator *ig, lp_method method, const lp_integrator_problem *prob,
+                        double t0, const double *y0, lp_error *err);
+/* The current state after advance. */
+static inline double *lp_integrator_state(lp_integrator *ig) { return N_VGetArrayPointer(ig->y); }
+void lp_integrator_destroy(lp_integrator *ig);
+
+#endif

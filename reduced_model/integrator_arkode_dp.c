@@ -1,0 +1,92 @@
+/* ARKODE's explicit Dormand-Prince 5(4) pair: the method of MATLAB's ode45,
+ * so that the published script can be reproduced with its own integrator. */
+#include <arkode/arkode_erkstep.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "integrator.h"
+
+static int rhs_adapter(realtype t, N_Vector y, N_Vector dy, void *ud) {
+  lp_integrator *ig = ud;
+  return ig->prob.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(dy), ig->prob.user);
+}
+
+static int roots_adapter(realtype t, N_Vector y, realtype *g, void *ud) {
+  lp_integrator *ig = ud;
+  return ig->prob.roots(t, N_VGetArrayPointer(y), g, ig->prob.user);
+}
+
+static void error_handler(int code, const char *module, const char *function, char *msg,
+                          void *ud) {
+  lp_integrator *ig = ud;
+  snprintf(ig->message, sizeof ig->message, "%s %s (%d): %s", module, function, code, msg);
+}
+
+#define CHECK(call)                                                                                \
+  do {                                                                                             \
+    int flag_ = (call);                                                                            \
+    if (flag_ < 0)                                                                                 \
+      return lp_fail(err, LP_SIM_FAILED, "ARKODE set-up failed: %s returned %d", #call, flag_);  \
+  } while (0)
+
+static int dp_start(lp_integrator *ig, double t0, const double *y0, lp_error *err) {
+  const lp_integrator_problem *pb = &ig->prob;
+  double *y = N_VGetArrayPointer(ig->y);
+  for (int i = 0; i < pb->n; i++)
+    y[i] = y0[i];
+  if (!ig->mem) {
+    ig->mem = ERKStepCreate(rhs_adapter, t0, ig->y, ig->ctx);
+    if (!ig->mem)
+      return lp_fail(err, LP_SIM_FAILED, "ERKStepCreate failed");
+    CHECK(ERKStepSetUserData(ig->mem, ig));
+    CHECK(ERKStepSetErrHandlerFn(ig->mem, error_handler, ig));
+    CHECK(ERKStepSetTableNum(ig->mem, ARKODE_DORMAND_PRINCE_7_4_5));
+  } else {
+    CHECK(ERKStepReInit(ig->mem, rhs_adapter, t0, ig->y));
+  }
+  CHECK(ERKStepSStolerances(ig->mem, pb->rtol, pb->atol));
+  CHECK(ERKStepSetMaxNumSteps(ig->mem, pb->max_steps));
+  if (pb->nroots > 0 && ig->nroots_set != pb->nroots) {
+    CHECK(ERKStepRootInit(ig->mem, pb->nroots, roots_adapter));
+    CHECK(ERKStepSetNoInactiveRootWarn(ig->mem));
+    ig->nroots_set = pb->nroots;
+  }
+  if (pb->nroots > 0)
+    CHECK(ERKStepSetRootDirection(ig->mem, (int *)pb->root_directions));
+  return LP_OK;
+}
+
+static int dp_advance(lp_integrator *ig, double tout, double *t, int *status, int *roots_found,
+                      lp_error *err) {
+  CHECK(ERKStepSetStopTime(ig->mem, tout));
+  ig->message[0] = '\0';
+  realtype tret = 0;
+  int flag = ERKStepEvolve(ig->mem, tout, ig->y, &tret, ARK_NORMAL);
+  *t = tret;
+  if (flag == ARK_ROOT_RETURN) {
+    *status = LP_ADVANCE_ROOT;
+    CHECK(ERKStepGetRootInfo(ig->mem, roots_found));
+    return LP_OK;
+  }
+  if (flag < 0) {
+    realtype tcur = tret;
+    ERKStepGetCurrentTime(ig->mem, &tcur);
+    char *name = ERKStepGetReturnFlagName(flag);
+    lp_fail(err, LP_SIM_FAILED, "ARKODE (Dormand-Prince) failed at t = %.9g s: %s%s%s",
+            (double)tcur, name ? name : "error", ig->message[0] ? ": " : "", ig->message);
+    free(name);
+    return err->code;
+  }
+  *status = LP_ADVANCE_REACHED;
+  return LP_OK;
+}
+
+static void dp_stats(lp_integrator *ig, long *steps, long *rhs_evals) {
+  ERKStepGetNumSteps(ig->mem, steps);
+  ERKStepGetNumRhsEvals(ig->mem, rhs_evals);
+}
+
+static void dp_free(lp_integrator *ig) { ERKStepFree(&ig->mem); }
+
+const lp_integrator_ops lp_integrator_arkode_dp = {"arkode-dp", dp_start, dp_advance, dp_stats,
+                                                   dp_free};

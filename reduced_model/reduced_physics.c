@@ -1,0 +1,149 @@
+#include "reduced_physics.h"
+
+#include <math.h>
+
+void lp_reduced_params_from(const lp_scenario *sc, lp_reduced_params *p) {
+  const lp_reduced_config *rc = &sc->reduced;
+  p->m = sc->light_mass;
+  p->M = sc->heavy_mass;
+  p->string_mass = sc->string_mass;
+  p->lambda = sc->linear_density;
+  p->r = sc->rod_radius;
+  p->mu = sc->mu;
+  p->mu_static = sc->mu_static;
+  p->g = sc->g;
+  p->L = sc->free_length;
+  p->theta0 = sc->theta0;
+  p->y0 = sc->y0;
+  p->omega = rc->omega;
+  p->sw = rc->sw;
+  p->pi_in_length = rc->sw.exact_pi ? M_PI : 3.14159;
+  p->angular_factor =
+      1.5 * (sc->string_mass + 2 * sc->light_mass) / (sc->string_mass + 3 * sc->light_mass);
+  p->heavy_fixed = rc->heavy_fixed;
+}
+
+double lp_wrap_angle(double theta) { return M_PI + theta; }
+
+double lp_free_length(const lp_reduced_params *p, double theta, double y) {
+  if (p->sw.wrap_geometry == LP_GEOMETRY_DRAPE)
+    return p->L + (y - p->y0) - p->r * (theta - p->theta0);
+  return p->L + y - p->r * (p->pi_in_length + theta);
+}
+
+double lp_free_length_rate(const lp_reduced_params *p, double theta_dot, double y_dot) {
+  return y_dot - p->r * theta_dot;
+}
+
+double lp_expm1_ratio(double x) { return fabs(x) < 1e-300 ? 1.0 : expm1(x) / x; }
+
+double lp_effective_mu(const lp_reduced_params *p, lp_heavy_mode mode) {
+  if (mode == LP_HEAVY_SLIP_UP && p->sw.friction_direction == LP_FRICTION_SLIP)
+    return -p->mu;
+  return p->mu;
+}
+
+double lp_eq21_omega(const lp_reduced_params *p, double theta_dot) {
+  return p->sw.omega_mode == LP_OMEGA_CONSTANT ? p->omega : theta_dot;
+}
+
+double lp_static_light_tension(const lp_reduced_params *p, const double *s) {
+  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
+  double w = lp_eq21_omega(p, s[LP_THETA_DOT]);
+  return p->m * p->g * cos(s[LP_THETA]) + p->m * l * w * w;
+}
+
+double lp_heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
+                      double *tension_light, double *tension_heavy) {
+  double theta = s[LP_THETA];
+  double sigma = lp_wrap_angle(theta);
+  double tr_static = lp_static_light_tension(p, s); /* m g cos(theta) + m l omega^2 */
+  double a;
+  if (mode == LP_HEAVY_STUCK) {
+    a = 0;
+  } else {
+    double mu = lp_effective_mu(p, mode);
+    double e = exp(mu * sigma);
+    if (p->sw.mu_divided_out) {
+      /* eq. 19 divided through by mu: the string's inertia term becomes
+       * lambda r sigma (e^{mu sigma} - 1)/(mu sigma), finite at mu = 0. */
+      double den = p->M + p->m * e + p->lambda * p->r * sigma * lp_expm1_ratio(mu * sigma);
+      a = (tr_static * e - p->M * p->g) / den;
+    } else {
+      /* As printed (eq. 21): 0/0 at mu = 0. */
+      double num = mu * tr_static * e - mu * p->M * p->g;
+      double den = p->M * mu + p->lambda * p->r * e - p->lambda * p->r + p->m * mu * e;
+      a = num / den;
+    }
+  }
+  double tr = tr_static - p->m * a; /* eq. 18 */
+  if (tension_light)
+    *tension_light = tr;
+  if (tension_heavy)
+    *tension_heavy = p->heavy_fixed ? tr : p->M * (a + p->g); /* eq. 8 */
+  return a;
+}
+
+double lp_theta_accel(const lp_reduced_params *p, double theta, double theta_dot, double l,
+                      double l_dot) {
+  return -(p->angular_factor / l) * p->g * sin(theta) - (2.0 / l) * theta_dot * l_dot;
+}
+
+int lp_reduced_rhs(const lp_reduced_params *p, lp_heavy_mode mode, const double *s, double *ds) {
+  if (p->heavy_fixed)
+    mode = LP_HEAVY_STUCK;
+  double y_dot = mode == LP_HEAVY_STUCK ? 0.0 : s[LP_Y_DOT];
+  double y_acc = lp_heavy_accel(p, mode, s, NULL, NULL);
+  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
+  double l_dot = lp_free_length_rate(p, s[LP_THETA_DOT], y_dot);
+  ds[LP_THETA] = s[LP_THETA_DOT];
+  ds[LP_THETA_DOT] = lp_theta_accel(p, s[LP_THETA], s[LP_THETA_DOT], l, l_dot);
+  ds[LP_Y] = y_dot;
+  ds[LP_Y_DOT] = y_acc;
+  for (int i = 0; i < LP_REDUCED_NSTATE; i++)
+    if (!isfinite(ds[i]))
+      return -1;
+  return 0;
+}
+
+int lp_capstan_hold(const lp_reduced_params *p, const double *s, double mu_hold) {
+  double tr = lp_static_light_tension(p, s);
+  double weight = p->M * p->g;
+  double sigma = lp_wrap_angle(s[LP_THETA]);
+  if (tr <= 0)
+    return weight > 0 ? +1 : 0; /* slack light side holds nothing */
+  if (weight > tr * exp(mu_hold * sigma))
+    return +1;
+  if (weight < tr * exp(-mu_hold * sigma))
+    return -1;
+  return 0;
+}
+
+lp_heavy_mode lp_mode_from_rest(const lp_reduced_params *p, const double *s) {
+  if (p->heavy_fixed)
+    return LP_HEAVY_STUCK;
+  if (p->sw.sticking && lp_capstan_hold(p, s, p->mu_static) == 0)
+    return LP_HEAVY_STUCK;
+  if (p->sw.friction_direction == LP_FRICTION_FIXED)
+    return LP_HEAVY_SLIP_DOWN; /* the printed model has one friction sign */
+  if (lp_heavy_accel(p, LP_HEAVY_SLIP_DOWN, s, NULL, NULL) < 0)
+    return LP_HEAVY_SLIP_DOWN;
+  if (lp_heavy_accel(p, LP_HEAVY_SLIP_UP, s, NULL, NULL) > 0)
+    return LP_HEAVY_SLIP_UP;
+  /* Neither direction of slip is consistent: the kinetic capstan holds it. */
+  return LP_HEAVY_STUCK;
+}
+
+void lp_light_position(const lp_reduced_params *p, double theta, double l, double *x, double *y) {
+  /* Report frame: string direction (sin theta, -cos theta); with the drape the
+   * string leaves the rod at the tangent point r (cos(theta+pi), sin(theta+pi)).
+   * DESIGN.md's frame mirrors x. The script (paper geometry) measures from the
+   * rod axis. */
+  double xr = l * sin(theta), yr = -l * cos(theta);
+  if (p->sw.wrap_geometry == LP_GEOMETRY_DRAPE) {
+    xr -= p->r * cos(theta);
+    yr -= p->r * sin(theta);
+  }
+  *x = -xr;
+  *y = yr;
+}

@@ -1,0 +1,78 @@
+/* The report's reduced equations as small pure functions: eq. (6) for the
+ * light bob's angle, eq. (21) for the heavy bob, eq. (22) for the free length,
+ * each with the assumption switches of lp_reduced_switches. SI units.
+ *
+ * State: theta (rad, report convention), theta_dot (rad/s), y (m, heavy bob,
+ * up positive, falling makes it negative), y_dot (m/s). */
+#ifndef LP_REDUCED_PHYSICS_H
+#define LP_REDUCED_PHYSICS_H
+
+#include "scenario.h"
+
+enum { LP_THETA, LP_THETA_DOT, LP_Y, LP_Y_DOT, LP_REDUCED_NSTATE };
+
+/* How the heavy bob moves, which decides the sign of the capstan friction. */
+typedef enum {
+  LP_HEAVY_SLIP_DOWN, /* falling: string slides towards the heavy bob, T_heavy = T_light e^{+mu sigma} */
+  LP_HEAVY_SLIP_UP,   /* rising: slides away, e^{-mu sigma} (with friction_direction = slip) */
+  LP_HEAVY_STUCK,     /* held by static friction (or by hand: heavy_fixed) */
+} lp_heavy_mode;
+
+/* Constants of one run, derived once from the scenario. */
+typedef struct lp_reduced_params {
+  double m, M;           /* bob masses, kg */
+  double string_mass;    /* Ms, kg */
+  double lambda;         /* kg/m */
+  double r;              /* rod radius, m */
+  double mu, mu_static;  /* friction coefficients */
+  double g;              /* m/s^2 */
+  double L;              /* free length at release, m */
+  double theta0, y0;     /* release state */
+  double omega;          /* rad/s, constant omega of the script */
+  double pi_in_length;   /* 3.14159 (script) or pi */
+  double angular_factor; /* (3/2)(Ms + 2m)/(Ms + 3m), eq. 6 */
+  lp_reduced_switches sw;
+  int heavy_fixed;
+} lp_reduced_params;
+
+void lp_reduced_params_from(const lp_scenario *sc, lp_reduced_params *p);
+
+/* sigma = pi + theta (eq. 20). */
+double lp_wrap_angle(double theta);
+/* Free length l: eq. 22 (paper geometry) or L + (y - y0) - r (theta - theta0). */
+double lp_free_length(const lp_reduced_params *p, double theta, double y);
+/* dl/dt = y_dot - r theta_dot (both geometries). */
+double lp_free_length_rate(const lp_reduced_params *p, double theta_dot, double y_dot);
+/* expm1(x)/x, 1 at x = 0: the string-inertia factor (e^{mu sigma} - 1)/(mu sigma). */
+double lp_expm1_ratio(double x);
+/* Signed friction coefficient for a mode: +mu falling, -mu rising (slip direction on). */
+double lp_effective_mu(const lp_reduced_params *p, lp_heavy_mode mode);
+/* omega in eq. 21: the script's constant or theta_dot. */
+double lp_eq21_omega(const lp_reduced_params *p, double theta_dot);
+
+/* Heavy bob acceleration, eq. 21 generalised by the switches. Writes the
+ * light-side tension T_r (eq. 18) and heavy-side tension T_v if non-NULL.
+ * Returns NaN where the printed form is 0/0 (mu = 0 without mu_divided_out). */
+double lp_heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode, const double *state,
+                      double *tension_light, double *tension_heavy);
+/* Light bob angular acceleration, eq. 6. */
+double lp_theta_accel(const lp_reduced_params *p, double theta, double theta_dot, double l,
+                      double l_dot);
+/* d(state)/dt for a mode. Returns 0, or -1 when a value is not finite. */
+int lp_reduced_rhs(const lp_reduced_params *p, lp_heavy_mode mode, const double *state,
+                   double *dstate);
+
+/* Tension on the light side with the heavy bob at rest (eq. 18 with y'' = 0). */
+double lp_static_light_tension(const lp_reduced_params *p, const double *state);
+/* Static capstan test with coefficient mu_hold: 0 if the rod holds the heavy
+ * bob (T_light e^{-mu sigma} <= M g <= T_light e^{mu sigma}), +1 if it must
+ * slide down, -1 up. */
+int lp_capstan_hold(const lp_reduced_params *p, const double *state, double mu_hold);
+/* The mode the heavy bob takes from rest (y_dot = 0) by the switches. */
+lp_heavy_mode lp_mode_from_rest(const lp_reduced_params *p, const double *state);
+
+/* Light bob position in DESIGN.md's frame (x towards the light bob's release
+ * side for theta0 < 0, i.e. mirrored from the report's figure). */
+void lp_light_position(const lp_reduced_params *p, double theta, double l, double *x, double *y);
+
+#endif
