@@ -65,6 +65,7 @@ int main(int argc, char **argv) {
     int (*run)(int, char **);
   } commands[] = {
       {"reduced", lp_cmd_reduced},
+      {"multibody", lp_cmd_multibody},
   };
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
     if (strcmp(cmd, commands[i].name) == 0)

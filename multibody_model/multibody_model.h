@@ -1,0 +1,19 @@
+/* The looping pendulum as an Open Dynamics Engine chain of capsules over a
+ * static rod with Coulomb friction contacts: none of the reduced model's
+ * assumptions. Writes the same trajectory columns as the reduced model. */
+#ifndef LP_MULTIBODY_MODEL_H
+#define LP_MULTIBODY_MODEL_H
+
+#include "scenario.h"
+#include "summary.h"
+#include "traj.h"
+
+/* Sets up the trajectory's columns: DESIGN.md's, then the multibody extras. */
+int lp_multibody_traj_init(lp_traj *traj, lp_error *err);
+
+/* Runs the scenario. traj may be NULL (summary only). Returns 0, 2 for a
+ * scenario the chain cannot represent, or 3 when the simulation fails (the
+ * message names what happened and the simulated time). */
+int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, lp_error *err);
+
+#endif

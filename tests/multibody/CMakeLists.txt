@@ -1,0 +1,1 @@
+# multibody tests are added here
