@@ -24,7 +24,7 @@ int lp_cli_scenario_option(lp_cli_scenario *o, int argc, char **argv, int *i, lp
     return 1;
   }
   if (strcmp(a, "--set") == 0) {
-    int pos = *i + 1;
+    int pos = *i + 2; /* position on the full command line, lp = 0 */
     const char *v = lp_cli_value(argc, argv, i, err);
     if (!v)
       return -1;

@@ -109,11 +109,13 @@ typedef struct reader {
   lp_traj *tr;
   const char *path;
   lp_error *err;
+  const char *const *required;
+  size_t nrequired;
+  const char *increasing; /* column that must strictly increase, or NULL */
   size_t line;  /* current row's line number (1 = header) */
   size_t field; /* field index within the row */
   double *row;
   int header_done;
-  size_t rows_cap;
 } reader;
 
 static void on_field(void *s, size_t len, void *data) {
@@ -169,10 +171,10 @@ static void on_row(int c, void *data) {
   }
   if (!rd->header_done) {
     rd->header_done = 1;
-    for (size_t i = 0; i < LP_NREQUIRED; i++) {
-      if (lp_traj_column(rd->tr, lp_required_columns[i]) < 0) {
+    for (size_t i = 0; i < rd->nrequired; i++) {
+      if (lp_traj_column(rd->tr, rd->required[i]) < 0) {
         lp_fail(rd->err, LP_BAD_INPUT, "%s:1: missing required column '%s'", rd->path,
-                lp_required_columns[i]);
+                rd->required[i]);
         return;
       }
     }
@@ -185,10 +187,11 @@ static void on_row(int c, void *data) {
               rd->line, rd->field, rd->tr->ncols);
       return;
     }
-    int tcol = lp_traj_column(rd->tr, "t");
-    if (rd->tr->nrows > 0 && !(rd->row[tcol] > lp_traj_at(rd->tr, rd->tr->nrows - 1, (size_t)tcol))) {
-      lp_fail(rd->err, LP_BAD_INPUT, "%s:%zu: time %.12g is not after the previous row's %.12g",
-              rd->path, rd->line, rd->row[tcol],
+    int tcol = rd->increasing ? lp_traj_column(rd->tr, rd->increasing) : -1;
+    if (tcol >= 0 && rd->tr->nrows > 0 &&
+        !(rd->row[tcol] > lp_traj_at(rd->tr, rd->tr->nrows - 1, (size_t)tcol))) {
+      lp_fail(rd->err, LP_BAD_INPUT, "%s:%zu: %s %.12g is not after the previous row's %.12g",
+              rd->path, rd->line, rd->increasing, rd->row[tcol],
               lp_traj_at(rd->tr, rd->tr->nrows - 1, (size_t)tcol));
       return;
     }
@@ -204,16 +207,21 @@ static void on_row(int c, void *data) {
 }
 
 int lp_traj_read_csv(lp_traj *tr, const char *path, lp_error *err) {
+  return lp_table_read_csv(tr, path, lp_required_columns, LP_NREQUIRED, "t", err);
+}
+
+int lp_table_read_csv(lp_traj *tr, const char *path, const char *const *required,
+                      size_t nrequired, const char *increasing, lp_error *err) {
   memset(tr, 0, sizeof *tr);
   FILE *fp = fopen(path, "rb");
   if (!fp)
-    return lp_fail(err, LP_BAD_INPUT, "%s: cannot read trajectory: %s", path, strerror(errno));
+    return lp_fail(err, LP_BAD_INPUT, "%s: cannot read: %s", path, strerror(errno));
   struct csv_parser p;
   if (csv_init(&p, CSV_STRICT | CSV_APPEND_NULL | CSV_STRICT_FINI) != 0) {
     fclose(fp);
     return lp_fail(err, LP_BAD_INPUT, "%s: cannot start the CSV parser", path);
   }
-  reader rd = {tr, path, err, 1, 0, NULL, 0, 0};
+  reader rd = {tr, path, err, required, nrequired, increasing, 1, 0, NULL, 0};
   char buf[65536];
   size_t n;
   while (err->code == LP_OK && (n = fread(buf, 1, sizeof buf, fp)) > 0) {

@@ -2,3 +2,74 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/multibody/CMakeLists.txt)
   add_subdirectory(multibody)
 endif()
+
+function(lp_test name)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE lp_reduced lp_core)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+lp_test(test_reduced_script)
+add_test(NAME reduced.script_vs_octave COMMAND test_reduced_script
+         ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/paper_code_octave.csv)
+lp_test(test_reduced_analytic)
+add_test(NAME reduced.analytic_limits COMMAND test_reduced_analytic)
+
+# Bad input: exit 2, a message naming file, line and key, and no output file.
+set(LP $<TARGET_FILE:lp>)
+function(lp_cli_case name rc pattern)
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_case.sh ${LP} ${rc} ${pattern}
+                                ${ARGN})
+endfunction()
+function(lp_bad_ini name pattern ini)
+  lp_cli_case(${name} 2 ${pattern} --ini ${ini} --absent t.csv --
+              reduced --scenario s.ini --out t.csv)
+endfunction()
+lp_bad_ini(input.unknown_section "s.ini:3: \\[bogus\\] x: unknown section \\[bogus\\]" "[rod]\\n[bogus]\\nx = 1")
+lp_bad_ini(input.unknown_key "s.ini:3: \\[rod\\] foo: unknown key" "[rod]\\nradius = 0.003\\nfoo = 1")
+lp_bad_ini(input.malformed_number "s.ini:2: \\[rod\\] mu: 'abc' is not a number" "[rod]\\nmu = abc")
+lp_bad_ini(input.trailing_garbage "s.ini:2: \\[bobs\\] m: '0.01kg' is not a number" "[bobs]\\nm = 0.01kg")
+lp_bad_ini(input.light_mass_zero "s.ini:2: \\[bobs\\] m: light bob mass must be > 0" "[bobs]\\nm = 0")
+lp_bad_ini(input.light_mass_negative "s.ini:3: \\[bobs\\] m: light bob mass must be > 0" "[bobs]\\n# comment\\nm = -0.1")
+lp_bad_ini(input.heavy_mass_zero "s.ini:2: \\[bobs\\] M: heavy bob mass must be > 0" "[bobs]\\nM = 0")
+lp_bad_ini(input.heavy_mass_negative "s.ini:2: \\[bobs\\] M: heavy bob mass must be > 0" "[bobs]\\nM = -1")
+lp_bad_ini(input.string_mass_negative "s.ini:2: \\[string\\] mass: string mass must be >= 0" "[string]\\nmass = -0.001")
+lp_bad_ini(input.mu_negative "s.ini:2: \\[rod\\] mu: friction coefficient must be >= 0" "[rod]\\nmu = -0.1")
+lp_bad_ini(input.mu_static_negative "s.ini:2: \\[rod\\] mu_static: static friction" "[rod]\\nmu_static = -0.1")
+lp_bad_ini(input.rod_radius_zero "s.ini:2: \\[rod\\] radius: rod radius must be > 0" "[rod]\\nradius = 0")
+lp_bad_ini(input.rod_radius_negative "s.ini:2: \\[rod\\] radius: rod radius must be > 0" "[rod]\\nradius = -0.003")
+lp_bad_ini(input.free_length_zero "s.ini:2: \\[release\\] free_length: free length must be > 0" "[release]\\nfree_length = 0")
+lp_bad_ini(input.free_length_too_long "s.ini:4: \\[release\\] free_length: free length 0.8 m is longer than the string" "[string]\\nlength = 0.67\\n[release]\\nfree_length = 0.8")
+lp_bad_ini(input.t_end_zero "s.ini:2: \\[run\\] t_end: t_end must be > 0" "[run]\\nt_end = 0")
+lp_bad_ini(input.t_end_negative "s.ini:2: \\[run\\] t_end: t_end must be > 0" "[run]\\nt_end = -1")
+lp_bad_ini(input.output_dt_zero "s.ini:2: \\[run\\] output_dt: output_dt must be > 0" "[run]\\noutput_dt = 0")
+lp_bad_ini(input.output_dt_above_t_end "s.ini:3: \\[run\\] output_dt: output_dt 0.5 s is larger than t_end" "[run]\\nt_end = 0.3\\noutput_dt = 0.5")
+lp_bad_ini(input.g_negative "s.ini:2: \\[run\\] g: g must be >= 0" "[run]\\ng = -9.8")
+lp_bad_ini(input.rtol_zero "s.ini:2: \\[reduced\\] rtol: rtol must be in" "[reduced]\\nrtol = 0")
+lp_bad_ini(input.unknown_preset "s.ini:2: \\[reduced\\] preset: 'best' is not one of: paper-code, paper, corrected" "[reduced]\\npreset = best")
+lp_bad_ini(input.bad_bool "s.ini:2: \\[reduced\\] sticking: 'maybe' is not a boolean" "[reduced]\\nsticking = maybe")
+lp_bad_ini(input.not_ini "s.ini:1: malformed line" "this is not ini")
+lp_cli_case(input.set_negative_mass 2 "--set bobs.m \\(argument 3\\): light bob mass must be > 0"
+            --absent t.csv -- reduced --set bobs.m=-1 --out t.csv)
+lp_cli_case(input.set_unknown_key 2 "--set rod.diameter \\(argument 3\\): unknown key 'diameter'"
+            --absent t.csv -- reduced --set rod.diameter=1 --out t.csv)
+lp_cli_case(input.set_malformed 2 "expected section.key=value" --absent t.csv --
+            reduced --set radius=1 --out t.csv)
+lp_cli_case(input.set_overrides_file 2 "--set run.t_end \\(argument 5\\): t_end must be > 0"
+            --ini "[run]\\nt_end = 0.3" --absent t.csv -- reduced --scenario s.ini --set run.t_end=0 --out t.csv)
+lp_cli_case(input.missing_scenario_file 2 "nope.ini: cannot read scenario file" --absent t.csv --
+            reduced --scenario nope.ini --out t.csv)
+lp_cli_case(input.unknown_option 2 "unknown option '--bogus'" -- reduced --bogus)
+lp_cli_case(input.unknown_command 2 "unknown command 'frobnicate'" -- frobnicate)
+lp_cli_case(input.bad_preset_option 2 "--preset.*'best' is not one of" --absent t.csv --
+            reduced --preset best --out t.csv)
+lp_cli_case(input.unwritable_output 2 "no/such/dir/t.csv: cannot write output" --
+            reduced --out no/such/dir/t.csv)
+# A failed simulation: exit 3, what happened and when, nothing at --out.
+lp_cli_case(sim.printed_mu_zero_fails 3 "failed at t = 0 s: eq. 21 as printed is 0/0 at mu = 0"
+            --absent t.csv -- reduced --set rod.mu=0 --out t.csv)
+lp_cli_case(sim.paper_wound_fails 3 "failed at t = 0\\.[0-9]+ s: the light bob is fully wound"
+            --absent t.csv -- reduced --preset paper --set release.theta0=-1.5707963 --set bobs.M=0.4
+            --set rod.radius=0.003 --set release.free_length=0.15 --set run.t_end=0.6 --out t.csv)
+lp_cli_case(sim.corrected_wound_stops 0 "status +wound: the light bob reached the rod" --
+            reduced --preset corrected --set bobs.M=0.4 --set run.t_end=0.6 --out t.csv)
