@@ -73,3 +73,8 @@ lp_cli_case(sim.paper_wound_fails 3 "failed at t = 0\\.[0-9]+ s: the light bob i
             --set rod.radius=0.003 --set release.free_length=0.15 --set run.t_end=0.6 --out t.csv)
 lp_cli_case(sim.corrected_wound_stops 0 "status +wound: the light bob reached the rod" --
             reduced --preset corrected --set bobs.M=0.4 --set run.t_end=0.6 --out t.csv)
+lp_test(test_scenario_files)
+add_test(NAME scenario.files_match_builtins COMMAND test_scenario_files
+         ${PROJECT_SOURCE_DIR}/scenarios/script.ini ${PROJECT_SOURCE_DIR}/scenarios/experiment.ini)
+# The trajectory CSV has DESIGN.md's columns in order; the JSON summary parses.
+add_test(NAME output.csv_columns_and_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_format.sh ${LP})

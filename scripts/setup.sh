@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the harness needs; skips what is already there.
+# Runs apt-get as root (directly, or through sudo).
+set -eu
+packages=(
+  build-essential cmake pkg-config
+  libode-dev libsundials-dev libcsv-dev libinih-dev libcjson-dev
+  libplplot-dev plplot-driver-cairo
+  python3 parallel
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+sudo=""
+[ "$(id -u)" = 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# lp reduced writes DESIGN.md's trajectory columns in order and a JSON summary
+# that a JSON parser (python3's) accepts, with the drop equal to the CSV's.
+set -eu
+lp=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cd "$dir"
+"$lp" reduced --out t.csv --json s.json > /dev/null
+header=$(head -1 t.csv | tr -d '"')
+want="t,heavy_y,heavy_vy,light_x,light_y,theta,theta_dot,free_length,wrap_angle,tension_heavy"
+case $header in
+  "$want"*) echo "ok   header starts with the required columns" ;;
+  *) echo "FAIL header: $header"; exit 1 ;;
+esac
+python3 - <<'PY'
+import csv, json
+rows = list(csv.DictReader(open("t.csv")))
+s = json.load(open("s.json"))
+last = float(rows[-1]["heavy_y"])
+assert abs(-last - s["final_drop"]) < 1e-9, (last, s["final_drop"])
+assert abs(float(rows[-1]["t"]) - 0.3) < 1e-12
+print("ok   json final_drop", s["final_drop"], "matches the csv's last heavy_y")
+PY
