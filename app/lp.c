@@ -66,6 +66,7 @@ int main(int argc, char **argv) {
   } commands[] = {
       {"reduced", lp_cmd_reduced},
       {"multibody", lp_cmd_multibody},
+      {"paper", lp_cmd_paper},
   };
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
     if (strcmp(cmd, commands[i].name) == 0)

@@ -78,3 +78,9 @@ add_test(NAME scenario.files_match_builtins COMMAND test_scenario_files
          ${PROJECT_SOURCE_DIR}/scenarios/script.ini ${PROJECT_SOURCE_DIR}/scenarios/experiment.ini)
 # The trajectory CSV has DESIGN.md's columns in order; the JSON summary parses.
 add_test(NAME output.csv_columns_and_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_format.sh ${LP})
+lp_test(test_paper_table)
+add_test(NAME paper.published_column COMMAND test_paper_table
+         ${PROJECT_SOURCE_DIR}/reference/paper_table.csv
+         ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/paper_table_octave.csv)
+lp_cli_case(paper.reduced_columns 0 "wrote .*paper_table.md, paper_table.csv, paper_fig25.png" --
+            paper --no-multibody --out-dir p)

@@ -1,0 +1,174 @@
+#include "plot.h"
+
+#include <errno.h>
+#include <math.h>
+#include <plplot/plplot.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* Colour-blind-safe palette (Okabe-Ito), index 1..8; 15 is the ink. */
+static const int palette[9][3] = {{255, 255, 255}, {0, 114, 178}, {213, 94, 0},  {0, 158, 115},
+                                  {204, 121, 167}, {230, 159, 0}, {86, 180, 233}, {0, 0, 0},
+                                  {240, 228, 66}};
+
+static void data_range(const lp_panel *p, double *x0, double *x1, double *y0, double *y1) {
+  *x0 = *y0 = INFINITY;
+  *x1 = *y1 = -INFINITY;
+  for (size_t s = 0; s < p->nseries; s++) {
+    const lp_series *se = &p->series[s];
+    for (size_t i = 0; i < se->n; i++) {
+      double e = se->yerr ? se->yerr[i] : 0;
+      if (!isfinite(se->x[i]) || !isfinite(se->y[i]))
+        continue;
+      *x0 = fmin(*x0, se->x[i]);
+      *x1 = fmax(*x1, se->x[i]);
+      *y0 = fmin(*y0, se->y[i] - e);
+      *y1 = fmax(*y1, se->y[i] + e);
+    }
+  }
+  if (!isfinite(*x0)) {
+    *x0 = 0;
+    *x1 = 1;
+    *y0 = 0;
+    *y1 = 1;
+  }
+  if (*x1 - *x0 <= 0) {
+    *x0 -= 0.5;
+    *x1 += 0.5;
+  }
+  if (*y1 - *y0 <= 1e-300) {
+    double c = *y0, h = fmax(fabs(c) * 0.1, 1e-9);
+    *y0 = c - h;
+    *y1 = c + h;
+  }
+  double dy = 0.06 * (*y1 - *y0), dx = 0.02 * (*x1 - *x0);
+  *y0 -= dy;
+  *y1 += dy;
+  *x0 -= dx;
+  *x1 += dx;
+}
+
+/* Point markers differ by colour slot, so series stay apart in grey print. */
+static const char *marker(const lp_series *se) {
+  static const char *const m[] = {"o", "o", "x", "+", "#(841)", "#(842)", "#(843)", "*", "#(840)"};
+  return m[se->color % 9];
+}
+
+static void draw_panel(const lp_panel *p) {
+  double x0, x1, y0, y1;
+  data_range(p, &x0, &x1, &y0, &y1);
+  pladv(0);
+  plcol0(15);
+  plschr(0, 0.9);
+  if (p->equal_aspect) {
+    plvpor(0.14, 0.95, 0.12, 0.88);
+    plwind(x0, x1, y0, y1);
+    double xc = 0.5 * (x0 + x1), yc = 0.5 * (y0 + y1), h = 0.5 * fmax(x1 - x0, y1 - y0);
+    plvasp(1.0);
+    plwind(xc - h, xc + h, yc - h, yc + h);
+  } else {
+    plvpor(0.14, 0.95, 0.12, 0.88);
+    plwind(x0, x1, y0, y1);
+  }
+  plwidth(1);
+  plbox(p->log_x ? "bcnstl" : "bcnst", 0, 0, "bcnstv", 0, 0);
+  pllab(p->xlabel, p->ylabel, p->title);
+  PLINT opts[16], colors[16], styles[16], symcolors[16], symnums[16];
+  PLFLT widths[16], symscales[16];
+  const char *texts[16], *symbols[16];
+  int nleg = 0;
+  for (size_t s = 0; s < p->nseries; s++) {
+    const lp_series *se = &p->series[s];
+    if (se->n == 0)
+      continue;
+    PLFLT *ax = malloc(se->n * sizeof *ax), *ay = malloc(se->n * sizeof *ay);
+    PLFLT *lo = malloc(se->n * sizeof *lo), *hi = malloc(se->n * sizeof *hi);
+    size_t m = 0;
+    for (size_t i = 0; i < se->n; i++) {
+      if (!isfinite(se->x[i]) || !isfinite(se->y[i]))
+        continue;
+      ax[m] = se->x[i];
+      ay[m] = se->y[i];
+      double e = se->yerr ? se->yerr[i] : 0;
+      lo[m] = se->y[i] - e;
+      hi[m] = se->y[i] + e;
+      m++;
+    }
+    plcol0(se->color);
+    plwidth(2);
+    pllsty(se->kind == LP_SERIES_DASHED ? 2 : 1);
+    if (se->kind == LP_SERIES_LINE || se->kind == LP_SERIES_DASHED)
+      plline((PLINT)m, ax, ay);
+    else {
+      plschr(0, 1.1);
+      plstring((PLINT)m, ax, ay, se->kind == LP_SERIES_ERRORBARS ? "#(850)" : marker(se));
+      plschr(0, 0.9);
+      if (se->kind == LP_SERIES_ERRORBARS)
+        plerry((PLINT)m, ax, lo, hi);
+    }
+    pllsty(1);
+    free(ax);
+    free(ay);
+    free(lo);
+    free(hi);
+    if (se->label && nleg < 16) {
+      int line = se->kind == LP_SERIES_LINE || se->kind == LP_SERIES_DASHED;
+      opts[nleg] = line ? PL_LEGEND_LINE : PL_LEGEND_SYMBOL;
+      colors[nleg] = se->color;
+      styles[nleg] = se->kind == LP_SERIES_DASHED ? 2 : 1;
+      widths[nleg] = 2;
+      symcolors[nleg] = se->color;
+      symscales[nleg] = 1;
+      symnums[nleg] = 1;
+      symbols[nleg] = se->kind == LP_SERIES_ERRORBARS ? "#(850)" : marker(se);
+      texts[nleg] = se->label;
+      nleg++;
+    }
+  }
+  if (nleg > 0) {
+    PLFLT lw, lh;
+    PLINT tcol[16];
+    for (int i = 0; i < nleg; i++)
+      tcol[i] = 15;
+    plschr(0, 0.8);
+    static const PLINT where[4] = {PL_POSITION_TOP | PL_POSITION_RIGHT,
+                                   PL_POSITION_BOTTOM | PL_POSITION_RIGHT,
+                                   PL_POSITION_TOP | PL_POSITION_LEFT,
+                                   PL_POSITION_BOTTOM | PL_POSITION_LEFT};
+    pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+             PL_POSITION_INSIDE | where[p->legend_corner & 3], 0.01, 0.01, 0.08, 0, 15, 1, 0, 0, nleg, opts,
+             1.0, 0.8, 2.0, 0.0, tcol, texts, NULL, NULL, NULL, NULL, colors, styles, widths,
+             symcolors, symscales, symnums, symbols);
+  }
+}
+
+int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int columns,
+                  int width, int height, lp_error *err) {
+  /* PLplot exits the process when it cannot open its file: make sure it can. */
+  char tmp[4200];
+  snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path);
+  int fd = mkstemp(tmp);
+  if (fd < 0)
+    return lp_fail(err, LP_BAD_INPUT, "%s: cannot write plot: %s", path, strerror(errno));
+  close(fd);
+  int rows = (int)((npanels + (size_t)columns - 1) / (size_t)columns);
+  plsdev("pngcairo");
+  plsfnam(tmp);
+  plspage(0, 0, width, height, 0, 0);
+  for (int i = 0; i < 9; i++)
+    plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
+  plscol0(15, 0, 0, 0);
+  plssub(columns, rows);
+  plinit();
+  for (size_t i = 0; i < npanels; i++)
+    draw_panel(&panels[i]);
+  plend();
+  if (rename(tmp, path) != 0) {
+    int e = errno;
+    unlink(tmp);
+    return lp_fail(err, LP_BAD_INPUT, "%s: cannot write plot: %s", path, strerror(e));
+  }
+  return LP_OK;
+}

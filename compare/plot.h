@@ -1,0 +1,34 @@
+/* PNG figures through PLplot's cairo driver: panels of line, point and
+ * error-bar series. Written to a temporary file and renamed into place. */
+#ifndef LP_PLOT_H
+#define LP_PLOT_H
+
+#include <stddef.h>
+
+#include "lp_error.h"
+
+typedef enum { LP_SERIES_LINE, LP_SERIES_DASHED, LP_SERIES_POINTS, LP_SERIES_ERRORBARS } lp_series_kind;
+
+typedef struct lp_series {
+  const double *x, *y;
+  const double *yerr; /* LP_SERIES_ERRORBARS: half-widths */
+  size_t n;
+  const char *label;
+  lp_series_kind kind;
+  int color; /* 1..9, see plot.c's palette */
+} lp_series;
+
+typedef struct lp_panel {
+  const char *title, *xlabel, *ylabel;
+  const lp_series *series;
+  size_t nseries;
+  int equal_aspect; /* x and y share a scale (paths in the x-y plane) */
+  int log_x;        /* x data are log10 values, labelled as powers */
+  int legend_corner; /* 0 top right, 1 bottom right, 2 top left, 3 bottom left */
+} lp_panel;
+
+/* columns x rows panels on one page of width x height pixels. */
+int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int columns,
+                  int width, int height, lp_error *err);
+
+#endif
