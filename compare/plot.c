@@ -56,20 +56,20 @@ static const char *marker(const lp_series *se) {
   return m[se->color % 9];
 }
 
-static void draw_panel(const lp_panel *p) {
+static void draw_panel(const lp_panel *p, double chr) {
   double x0, x1, y0, y1;
   data_range(p, &x0, &x1, &y0, &y1);
   pladv(0);
   plcol0(15);
-  plschr(0, 0.9);
+  plschr(0, chr);
   if (p->equal_aspect) {
-    plvpor(0.14, 0.95, 0.12, 0.88);
+    plvpor(0.17, 0.95, 0.17, 0.86);
     plwind(x0, x1, y0, y1);
     double xc = 0.5 * (x0 + x1), yc = 0.5 * (y0 + y1), h = 0.5 * fmax(x1 - x0, y1 - y0);
     plvasp(1.0);
     plwind(xc - h, xc + h, yc - h, yc + h);
   } else {
-    plvpor(0.14, 0.95, 0.12, 0.88);
+    plvpor(0.17, 0.95, 0.17, 0.86);
     plwind(x0, x1, y0, y1);
   }
   plwidth(1);
@@ -102,9 +102,9 @@ static void draw_panel(const lp_panel *p) {
     if (se->kind == LP_SERIES_LINE || se->kind == LP_SERIES_DASHED)
       plline((PLINT)m, ax, ay);
     else {
-      plschr(0, 1.1);
+      plschr(0, chr * 1.2);
       plstring((PLINT)m, ax, ay, se->kind == LP_SERIES_ERRORBARS ? "#(850)" : marker(se));
-      plschr(0, 0.9);
+      plschr(0, chr);
       if (se->kind == LP_SERIES_ERRORBARS)
         plerry((PLINT)m, ax, lo, hi);
     }
@@ -139,7 +139,7 @@ static void draw_panel(const lp_panel *p) {
                                    PL_POSITION_BOTTOM | PL_POSITION_LEFT};
     pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
              PL_POSITION_INSIDE | where[p->legend_corner & 3], 0.01, 0.01, 0.08, 0, 15, 1, 0, 0, nleg, opts,
-             1.0, 0.8, 2.0, 0.0, tcol, texts, NULL, NULL, NULL, NULL, colors, styles, widths,
+             1.0, 0.65, 2.0, 0.0, tcol, texts, NULL, NULL, NULL, NULL, colors, styles, widths,
              symcolors, symscales, symnums, symbols);
   }
 }
@@ -163,7 +163,7 @@ int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int 
   plssub(columns, rows);
   plinit();
   for (size_t i = 0; i < npanels; i++)
-    draw_panel(&panels[i]);
+    draw_panel(&panels[i], columns >= 3 ? 0.65 : columns == 2 ? 0.8 : 0.9);
   plend();
   if (rename(tmp, path) != 0) {
     int e = errno;

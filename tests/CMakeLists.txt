@@ -5,7 +5,7 @@ endif()
 
 function(lp_test name)
   add_executable(${name} ${name}.c)
-  target_link_libraries(${name} PRIVATE lp_reduced lp_core)
+  target_link_libraries(${name} PRIVATE lp_compare lp_reduced lp_core)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 
@@ -84,3 +84,40 @@ add_test(NAME paper.published_column COMMAND test_paper_table
          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/paper_table_octave.csv)
 lp_cli_case(paper.reduced_columns 0 "wrote .*paper_table.md, paper_table.csv, paper_fig25.png" --
             paper --no-multibody --out-dir p)
+
+lp_test(test_compare)
+add_test(NAME compare.known_divergences COMMAND test_compare)
+# lp compare rejects bad trajectories with file and line, exit 2.
+set(HDR "t,heavy_y,heavy_vy,light_x,light_y,theta,theta_dot,free_length,wrap_angle,tension_heavy")
+set(ROW0 "0,0,0,0.5,0,-1.57,0,0.5,1.57,0.3")
+set(ROW1 "0.1,-0.01,-0.2,0.5,-0.1,-1.2,1,0.49,1.9,0.3")
+function(lp_bad_csv name pattern text)
+  lp_cli_case(${name} 2 ${pattern} --file good.csv "${HDR}\\n${ROW0}\\n${ROW1}\\n"
+              --file bad.csv "${text}" --absent r.json -- compare good.csv bad.csv --json r.json)
+endfunction()
+lp_bad_csv(compare.missing_column "bad.csv:1: missing required column 'tension_heavy'"
+  "t,heavy_y,heavy_vy,light_x,light_y,theta,theta_dot,free_length,wrap_angle\\n0,0,0,0,0,0,0,0,0\\n")
+lp_bad_csv(compare.non_numeric "bad.csv:3: column heavy_y: 'abc' is not a number"
+  "${HDR}\\n${ROW0}\\n0.1,abc,0,0,0,0,0,0,0,0\\n")
+lp_bad_csv(compare.wrong_width "bad.csv:3: row has 9 fields, the header has 10"
+  "${HDR}\\n${ROW0}\\n0.1,0,0,0,0,0,0,0,0\\n")
+lp_bad_csv(compare.time_not_increasing "bad.csv:4: t 0.1 is not after the previous row's 0.1"
+  "${HDR}\\n${ROW0}\\n${ROW1}\\n${ROW1}\\n")
+lp_bad_csv(compare.nan_value "bad.csv:3: column theta: non-finite value 'nan'"
+  "${HDR}\\n${ROW0}\\n0.1,0,0,0,0,nan,0,0,0,0\\n")
+lp_bad_csv(compare.inf_value "bad.csv:3: column free_length: non-finite value 'inf'"
+  "${HDR}\\n${ROW0}\\n0.1,0,0,0,0,0,0,inf,0,0\\n")
+lp_bad_csv(compare.empty_file "bad.csv: empty file" "")
+lp_bad_csv(compare.header_only "bad.csv: no data rows after the header" "${HDR}\\n")
+lp_bad_csv(compare.truncated_row "bad.csv:3: row has 4 fields, the header has 10"
+  "${HDR}\\n${ROW0}\\n0.1,-0.01,-0.2,0.")
+lp_bad_csv(compare.no_overlap "do not overlap in time" "${HDR}\\n5,0,0,0,0,0,0,0,0,0\\n6,0,0,0,0,0,0,0,0,0\\n")
+lp_cli_case(compare.unreadable 2 "nope.csv: cannot read" -- compare nope.csv nope2.csv)
+lp_cli_case(compare.unknown_tol_channel 2 "--tol 'speed': unknown channel" --file a.csv "${HDR}\\n${ROW0}\\n${ROW1}\\n"
+            -- compare a.csv a.csv --tol speed=1)
+lp_cli_case(compare.tolerance_exceeded_exits_1 1 "heavy_y \\[m\\].*EXCEEDED"
+            --file a.csv "${HDR}\\n${ROW0}\\n${ROW1}\\n"
+            --file b.csv "${HDR}\\n0,0.5,0,0.5,0,-1.57,0,0.5,1.57,0.3\\n0.1,0.49,-0.2,0.5,-0.1,-1.2,1,0.49,1.9,0.3\\n"
+            -- compare a.csv b.csv --tol heavy_y=0.1)
+lp_cli_case(compare.writes_json_and_plot 0 "verdict +within" --file a.csv "${HDR}\\n${ROW0}\\n${ROW1}\\n"
+            -- sh -c "${LP} compare a.csv a.csv --json r.json --plot p.png && test -s r.json && test -s p.png")

@@ -2,15 +2,17 @@
 # One CLI case: runs lp in a fresh directory and checks the exit code, a
 # pattern in stderr (or stdout), and that no output file was left behind.
 #   cli_case.sh LP RC PATTERN [--ini TEXT] [--absent FILE] -- ARGS...
-# --ini writes TEXT (with \n escapes) to s.ini in the run directory.
+# --ini writes TEXT (with \n escapes) to s.ini in the run directory;
+# --file NAME TEXT writes any file the same way.
 set -u
 lp=$1 want_rc=$2 pattern=$3
 shift 3
-ini="" absent=()
+ini="" absent=() files=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do
   case $1 in
     --ini) ini=$2; shift 2 ;;
     --absent) absent+=("$2"); shift 2 ;;
+    --file) files+=("$2" "$3"); shift 3 ;;
     *) echo "cli_case.sh: bad option $1" >&2; exit 2 ;;
   esac
 done
@@ -19,7 +21,8 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cd "$dir" || exit 2
 [ -n "$ini" ] && printf '%b\n' "$ini" > s.ini
-"$lp" "$@" > out.txt 2> err.txt
+for ((k = 0; k < ${#files[@]}; k += 2)); do printf '%b' "${files[k+1]}" > "${files[k]}"; done
+if [ "${1:-}" = sh ]; then "$@"; else "$lp" "$@"; fi > out.txt 2> err.txt
 rc=$?
 status=0
 if [ "$rc" != "$want_rc" ]; then

@@ -1,0 +1,147 @@
+/* Internals of the multibody model, shared by its files:
+ *   mb_release.c  the release drape (pure geometry: joint points of the chain)
+ *   mb_chain.c    the ODE world: capsule segments, ball joints, bobs, rod
+ *   mb_contact.c  string-rod (and, in 3D, string-string) contacts, Coulomb caps
+ *   mb_step.c     one time step: warm start, solver, planar projection, checks
+ *   mb_observe.c  observables: theta, wrap angle, free length, energy, stretch
+ *   multibody_model.c  the run: output rows, events, summary
+ * Frame (DESIGN.md): rod along z through the origin, x towards the light bob's
+ * release side, y up. The chain is numbered from the heavy bob: joint 0 joins
+ * the heavy bob to segment 0, joint k joins segment k-1 to segment k, joint n
+ * joins segment n-1 to the light bob. */
+#ifndef LP_MB_INTERNAL_H
+#define LP_MB_INTERNAL_H
+
+#include <ode/ode.h>
+
+#include "scenario.h"
+
+/* ---------- pure geometry and physics helpers (no ODE state) ---------- */
+
+typedef struct lp_mb_geometry {
+  int n;              /* segments */
+  double seg_len;     /* s, joint to joint */
+  double seg_mass;    /* kg */
+  double r_string;    /* capsule radius */
+  double r_rod;       /* rod radius */
+  double r_contact;   /* rod + string radius: the centreline radius of a wrap */
+  double r_joint;     /* radius of the joints of a wrapped chord (outside r_contact) */
+  double helix_pitch; /* z advance per turn of the release wrap (3D, > 1 turn) */
+  double sigma0;      /* release wrap angle, pi + theta0 */
+} lp_mb_geometry;
+
+/* Segment count, length and mass, and the drape radii, from the scenario.
+ * Returns 2 (err set) for a scenario the chain cannot represent. */
+int lp_mb_geometry_from(const lp_scenario *sc, lp_mb_geometry *g, lp_error *err);
+
+/* The string's total mass: string.mass, or linear_density x length when the
+ * mass is 0. */
+double lp_mb_string_mass(const lp_scenario *sc);
+
+/* Release drape: the n+1 joint points (x, y, z), pts[0] the heavy bob,
+ * pts[n] the light bob: the light bob at free length L along
+ * d = (-sin theta0, -cos theta0) from the departure point, the string wrapped
+ * over the top of the rod through sigma0 as chords of length s whose
+ * midpoints lie on r_contact (no chord penetration), then hanging vertically
+ * on the -x side. *heavy_length receives the length of the vertical part.
+ * Returns 2 (err set) when the string is too short for the drape. */
+int lp_mb_release_points(const lp_scenario *sc, const lp_mb_geometry *g, double (*pts)[3],
+                         double *heavy_length, lp_error *err);
+
+/* Signed clockwise turning angle from direction a to direction b, in the x-y
+ * plane (positive when b is rotated clockwise from a, the winding sense). */
+double lp_mb_turn(const double a[2], const double b[2]);
+
+/* Report-convention angle of the direction d (d = (-sin theta, -cos theta)),
+ * on the branch closest to `near`. */
+double lp_mb_theta_of(const double d[2], double near);
+
+/* Angular rate of the direction from a fixed point to the light bob, r the
+ * offset and v the bob's velocity: theta_dot = -(r x v)_z / |r|^2. */
+double lp_mb_theta_rate(const double r[2], const double v[2]);
+
+/* Friction force bound of one contact: mu (static or kinetic by the previous
+ * step's slip speed) times the previous step's normal force. */
+double lp_mb_friction_cap(double normal_prev, double slip_prev, double mu, double mu_static,
+                          double static_speed);
+
+/* Closest point to p on the segment from a to b (3D). */
+void lp_mb_closest_on_segment(const double a[3], const double b[3], const double p[3],
+                              double out[3]);
+
+/* ---------- the simulation ---------- */
+
+typedef struct mb_contact {
+  dJointID joint;
+  int seg;          /* segment index; -1 for none */
+  int other;        /* other segment (3D self-contact), -1 for the rod */
+  double pos[3];    /* application point */
+  double normal[3]; /* from the rod (or the other segment) into the segment */
+  double fdir[3];
+  double depth;
+  dJointFeedback fb;
+} mb_contact;
+
+typedef struct mb_sim {
+  const lp_scenario *sc;
+  lp_multibody_config cfg;
+  lp_mb_geometry geo;
+  int n;
+  dWorldID world;
+  dBodyID heavy, light;
+  dBodyID *seg;      /* n */
+  dGeomID *seg_geom; /* n */
+  dJointID *joint;   /* n + 1 ball joints */
+  dJointFeedback *jfb;
+  double (*joint_total)[12]; /* f1 t1 f2 t2 of each joint, last step (warm start) */
+  dGeomID rod;
+  dSpaceID space; /* 3D mode: segment self-collision */
+  dJointGroupID contact_group;
+  mb_contact *contacts;
+  int ncontacts, contact_cap;
+  /* lagged Coulomb bookkeeping, per segment */
+  double *normal_prev; /* normal force on the segment from the rod, last step */
+  double *slip_prev;   /* slip speed at its rod contact, last step */
+  int *contact_count;  /* rod contacts of the segment this step */
+  double *contact_point; /* 3 per segment: first rod contact's application point */
+  /* per-step figures */
+  double max_depth;     /* deepest rod contact this step */
+  double friction_work; /* accumulated, J (<= 0) */
+  long lcp_messages;
+  double heavy_y0;
+} mb_sim;
+
+/* mb_chain.c */
+int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err);
+void mb_sim_destroy(mb_sim *s);
+
+/* mb_contact.c: collides and creates this step's contact joints. */
+int mb_collide(mb_sim *s, lp_error *err);
+/* After the step: lagged normals, slip speeds, friction work. */
+void mb_contacts_after_step(mb_sim *s, double dt);
+
+/* mb_step.c: one step of dt; 3 (err set) on a solver failure or blow-up. */
+int mb_step(mb_sim *s, double t, lp_error *err);
+
+/* mb_observe.c */
+typedef struct mb_obs {
+  double heavy_y, heavy_vy;
+  double light[3], light_v[3];
+  double theta, theta_dot; /* theta unwrapped near the previous value */
+  double free_length;
+  double wrap;
+  double tension_heavy;
+  double energy;
+  double stretch;   /* sum of joint gaps, m */
+  int contacts;     /* rod contacts */
+  double max_depth; /* m */
+} mb_obs;
+
+/* Fills o; theta_near is the branch to unwrap onto. */
+void mb_observe(const mb_sim *s, double theta_near, mb_obs *o);
+double mb_total_energy(const mb_sim *s);
+double mb_stretch(const mb_sim *s);
+/* 0, or 1 if any body's state is not finite. */
+int mb_state_nonfinite(const mb_sim *s);
+
+#endif

@@ -1,0 +1,102 @@
+/* One time step: contacts, the joint warm start, the ODE solver, the planar
+ * projection, and the blow-up checks. */
+#include <math.h>
+#include <string.h>
+
+#include "mb_internal.h"
+
+/* Warm start for QuickStep (ODE 0.16 is built without WARM_STARTING): each
+ * ball joint's force of the previous step is applied to its two bodies as an
+ * external force, so the iterations solve only for this step's change of the
+ * string tension. The joint constraint itself is unchanged; the joint's total
+ * force is the applied part plus what the solver returns in dJointFeedback. */
+static void apply_warm_start(mb_sim *s) {
+  for (int k = 0; k <= s->n; k++) {
+    const double *f = s->joint_total[k];
+    dBodyID b1 = dJointGetBody(s->joint[k], 0), b2 = dJointGetBody(s->joint[k], 1);
+    if (b1 && !dBodyIsKinematic(b1)) {
+      dBodyAddForce(b1, f[0], f[1], f[2]);
+      dBodyAddTorque(b1, f[3], f[4], f[5]);
+    }
+    if (b2 && !dBodyIsKinematic(b2)) {
+      dBodyAddForce(b2, f[6], f[7], f[8]);
+      dBodyAddTorque(b2, f[9], f[10], f[11]);
+    }
+  }
+}
+
+static void update_joint_totals(mb_sim *s) {
+  int warm = s->cfg.warm_start;
+  for (int k = 0; k <= s->n; k++) {
+    const dJointFeedback *fb = &s->jfb[k];
+    double *t = s->joint_total[k];
+    const dReal *src[4] = {fb->f1, fb->t1, fb->f2, fb->t2};
+    for (int q = 0; q < 4; q++)
+      for (int i = 0; i < 3; i++)
+        t[3 * q + i] = (warm ? t[3 * q + i] : 0) + src[q][i];
+  }
+}
+
+/* Planar mode without Plane2D joints: after each step the out-of-plane
+ * components (z, v_z, omega_x, omega_y, and any tilt of the rotation) are
+ * removed; every force here lies in the plane, so they are round-off. */
+static void project_planar(dBodyID b) {
+  const dReal *p = dBodyGetPosition(b);
+  const dReal *v = dBodyGetLinearVel(b);
+  const dReal *w = dBodyGetAngularVel(b);
+  const dReal *q = dBodyGetQuaternion(b);
+  dBodySetPosition(b, p[0], p[1], 0);
+  dBodySetLinearVel(b, v[0], v[1], 0);
+  dBodySetAngularVel(b, 0, 0, w[2]);
+  double qn = sqrt(q[0] * q[0] + q[3] * q[3]);
+  if (qn > 0) {
+    dQuaternion qq = {q[0] / qn, 0, 0, q[3] / qn};
+    dBodySetQuaternion(b, qq);
+  }
+}
+
+int mb_step(mb_sim *s, double t, lp_error *err) {
+  const lp_multibody_config *c = &s->cfg;
+  if (mb_collide(s, err) != LP_OK) {
+    char why[sizeof err->msg];
+    memcpy(why, err->msg, sizeof why);
+    lp_error_clear(err);
+    return lp_fail(err, LP_SIM_FAILED, "multibody model failed at t = %.9g s: %s", t, why);
+  }
+  if (s->max_depth > s->geo.r_string)
+    return lp_fail(err, LP_SIM_FAILED,
+                   "multibody model failed at t = %.9g s: a segment penetrates the rod by %.3g "
+                   "m, beyond the string radius %.3g m (the chain blew up)",
+                   t, s->max_depth, s->geo.r_string);
+  if (c->warm_start)
+    apply_warm_start(s);
+  int ok = c->solver == LP_MB_STEP ? dWorldStep(s->world, c->dt)
+                                   : dWorldQuickStep(s->world, c->dt);
+  if (!ok)
+    return lp_fail(err, LP_SIM_FAILED,
+                   "multibody model failed at t = %.9g s: the ODE step could not allocate its "
+                   "working memory",
+                   t);
+  update_joint_totals(s);
+  if (c->planar) {
+    for (int i = 0; i < s->n; i++)
+      project_planar(s->seg[i]);
+    project_planar(s->light);
+    if (!c->heavy_fixed)
+      project_planar(s->heavy);
+  }
+  mb_contacts_after_step(s, c->dt);
+  double t1 = t + c->dt;
+  if (mb_state_nonfinite(s))
+    return lp_fail(err, LP_SIM_FAILED,
+                   "multibody model failed at t = %.9g s: the chain's state is not finite "
+                   "(NaN or infinity)",
+                   t1);
+  double st = mb_stretch(s);
+  if (st > c->max_stretch * s->sc->string_length)
+    return lp_fail(err, LP_SIM_FAILED,
+                   "multibody model failed at t = %.9g s: the joints have come apart by %.3g m "
+                   "in total, beyond max_stretch %.3g of the string length (the chain blew up)",
+                   t1, st, c->max_stretch);
+  return LP_OK;
+}
