@@ -13,6 +13,7 @@ static const char *const omega_names[] = {"constant", "theta_dot", NULL};
 static const char *const geometry_names[] = {"paper", "drape", NULL};
 static const char *const friction_names[] = {"fixed", "slip", NULL};
 static const char *const solver_names[] = {"quick", "step", NULL};
+static const char *const mb_friction_names[] = {"lagged", "approx1", NULL};
 
 #define OFF(field) offsetof(lp_scenario, field)
 
@@ -91,6 +92,18 @@ static const lp_key_def keys[] = {
      "hold the heavy bob still (pendulum checks)"},
     {"multibody", "rod_contact", LP_KEY_BOOL, OFF(multibody.rod_contact), NULL,
      "collide the string with the rod"},
+    {"multibody", "friction", LP_KEY_ENUM, OFF(multibody.friction), mb_friction_names,
+     "lagged (bound mu x previous step's normal force) | approx1 (dContactApprox1)"},
+    {"multibody", "static_speed", LP_KEY_DOUBLE, OFF(multibody.static_speed), NULL,
+     "m/s: a contact slipping slower than this last step uses mu_static"},
+    {"multibody", "warm_start", LP_KEY_BOOL, OFF(multibody.warm_start), NULL,
+     "apply each joint's previous force before solving (QuickStep warm start)"},
+    {"multibody", "sor_w", LP_KEY_DOUBLE, OFF(multibody.sor_w), NULL,
+     "QuickStep successive over-relaxation factor"},
+    {"multibody", "joint_stiffness", LP_KEY_DOUBLE, OFF(multibody.joint_stiffness), NULL,
+     "N: string axial stiffness EA setting joint ERP/CFM (0: erp and cfm keys)"},
+    {"multibody", "joint_damping", LP_KEY_DOUBLE, OFF(multibody.joint_damping), NULL,
+     "N s: string axial damping, with joint_stiffness"},
 };
 
 #define NKEYS (sizeof keys / sizeof keys[0])
@@ -168,6 +181,12 @@ static void defaults_common(lp_scenario *sc) {
   mb->max_stretch = 0.05;
   mb->heavy_fixed = 0;
   mb->rod_contact = 1;
+  mb->friction = LP_MB_FRICTION_LAGGED;
+  mb->static_speed = 1e-3;
+  mb->warm_start = 1;
+  mb->sor_w = 1.3;
+  mb->joint_stiffness = 0;
+  mb->joint_damping = 0;
 }
 
 void lp_scenario_default_script(lp_scenario *sc) {
@@ -493,6 +512,14 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
        "spin_inertia_scale must be > 0 (got %g)", mb->spin_inertia_scale);
   RULE(mb->max_stretch > 0, "multibody", "max_stretch", "max_stretch must be > 0 (got %g)",
        mb->max_stretch);
+  RULE(mb->static_speed >= 0, "multibody", "static_speed",
+       "static_speed must be >= 0 m/s (got %g)", mb->static_speed);
+  RULE(mb->sor_w > 0 && mb->sor_w < 2, "multibody", "sor_w", "sor_w must be in (0, 2) (got %g)",
+       mb->sor_w);
+  RULE(mb->joint_stiffness >= 0, "multibody", "joint_stiffness",
+       "joint_stiffness must be >= 0 N (got %g)", mb->joint_stiffness);
+  RULE(mb->joint_damping >= 0, "multibody", "joint_damping",
+       "joint_damping must be >= 0 N s (got %g)", mb->joint_damping);
 #undef RULE
   *out = *sc;
   return LP_OK;

@@ -41,6 +41,9 @@ typedef struct lp_reduced_config {
 } lp_reduced_config;
 
 typedef enum { LP_MB_QUICKSTEP, LP_MB_STEP } lp_mb_solver;
+/* How a contact's friction bound is set: mu times the previous step's normal
+ * force of that contact (lagged), or ODE's dContactApprox1. */
+typedef enum { LP_MB_FRICTION_LAGGED, LP_MB_FRICTION_APPROX1 } lp_mb_friction;
 
 /* Multibody settings; see multibody_model/ for what each one does. */
 typedef struct lp_multibody_config {
@@ -58,6 +61,12 @@ typedef struct lp_multibody_config {
   double max_stretch;         /* fail when joint gaps sum beyond this fraction of length */
   int heavy_fixed;            /* 1: the heavy bob is held (pendulum checks) */
   int rod_contact;            /* 0: no string-rod collision (energy checks) */
+  lp_mb_friction friction;    /* friction bound: lagged normal force, or dContactApprox1 */
+  double static_speed;        /* m/s: slip below this in the previous step uses mu_static */
+  int warm_start;             /* 1: previous step's joint forces applied before solving */
+  double sor_w;               /* QuickStep over-relaxation */
+  double joint_stiffness;     /* N, string EA for joint ERP/CFM (0: use erp and cfm) */
+  double joint_damping;       /* N s, string axial damping with joint_stiffness */
 } lp_multibody_config;
 
 typedef struct lp_scenario {

@@ -1,5 +1,6 @@
 /* Observables in DESIGN.md's terms, read from the chain's state. */
 #include <math.h>
+#include <stdlib.h>
 
 #include "mb_internal.h"
 
@@ -114,8 +115,6 @@ void mb_observe(const mb_sim *s, double theta_near, mb_obs *o) {
     /* Wrap: turning of the string from the heavy bob to the light bob through
      * the first contact point, the joints in contact, the last contact point. */
     int np = 0;
-    double pts[4 + 2 * 0 + 1][2];
-    (void)pts;
     int cap = last - first + 4;
     double stack_pts[64][2];
     double (*poly)[2] = cap <= 64 ? stack_pts : NULL;

@@ -1,10 +1,232 @@
+/* The multibody run: steps the chain at a fixed dt, writes DESIGN.md's rows at
+ * output_dt, detects the heavy bob's arrest, fills the summary. */
 #include "multibody_model.h"
 
-int lp_multibody_traj_init(lp_traj *traj, lp_error *err) { return lp_traj_init(traj, NULL, 0, err); }
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "mb_internal.h"
+
+static const char *const extra_columns[] = {"energy",         "friction_work", "stretch",
+                                            "rod_contacts",   "max_penetration",
+                                            "tension_light"};
+#define NEXTRA (sizeof extra_columns / sizeof extra_columns[0])
+
+/* The heavy bob counts as falling once it moves down faster than this, and
+ * as arrested when its velocity then returns to zero (the reduced model's
+ * y_dot = 0 event). */
+#define FALL_SPEED 1e-3
+
+int lp_multibody_traj_init(lp_traj *traj, lp_error *err) {
+  return lp_traj_init(traj, extra_columns, NEXTRA, err);
+}
+
+static pthread_once_t ode_once = PTHREAD_ONCE_INIT;
+static int ode_init_ok;
+static _Thread_local long ode_messages;
+
+/* ODE reports solver trouble ("LCP internal error", ...) through dMessage;
+ * the run counts them into its summary instead of printing them. */
+static void count_message(int num, const char *msg, va_list ap) {
+  (void)num;
+  (void)msg;
+  (void)ap;
+  ode_messages++;
+}
+
+static void ode_init(void) {
+  ode_init_ok = dInitODE2(0) != 0;
+  dSetMessageHandler(count_message);
+}
+
+static double now_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int record(lp_traj *traj, const mb_sim *s, double t, const mb_obs *o, lp_error *err) {
+  const double *fl = s->joint_total[s->n];
+  double tl = sqrt(fl[6] * fl[6] + fl[7] * fl[7] + fl[8] * fl[8]);
+  double row[LP_NREQUIRED + NEXTRA] = {
+      t,
+      o->heavy_y,
+      o->heavy_vy,
+      o->light[0],
+      o->light[1],
+      o->theta,
+      o->theta_dot,
+      o->free_length,
+      o->wrap,
+      o->tension_heavy,
+      o->energy,
+      s->friction_work,
+      o->stretch,
+      (double)o->contacts,
+      o->max_depth,
+      tl,
+  };
+  return lp_traj_append(traj, row, err);
+}
+
+typedef struct tracker {
+  lp_run_summary *sum;
+  int falling;
+  double max_stretch, max_depth;
+  int max_contacts;
+  double contacts_sum;
+  long samples;
+} tracker;
+
+static void track(tracker *tk, double t, const mb_obs *o) {
+  lp_run_summary *sum = tk->sum;
+  double drop = -o->heavy_y;
+  if (drop > sum->max_drop || t == 0) {
+    sum->max_drop = drop;
+    sum->max_drop_time = t;
+  }
+  if (o->wrap > sum->max_wrap) {
+    sum->max_wrap = o->wrap;
+    sum->max_wrap_time = t;
+  }
+  if (o->free_length < sum->min_free_length) {
+    sum->min_free_length = o->free_length;
+    sum->min_free_length_time = t;
+  }
+  if (o->stretch > tk->max_stretch)
+    tk->max_stretch = o->stretch;
+  if (o->max_depth > tk->max_depth)
+    tk->max_depth = o->max_depth;
+  if (o->contacts > tk->max_contacts)
+    tk->max_contacts = o->contacts;
+  tk->contacts_sum += o->contacts;
+  tk->samples++;
+}
 
 int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, lp_error *err) {
-  (void)sc;
-  (void)traj;
+  double wall0 = now_seconds();
+  const lp_multibody_config *c = &sc->multibody;
   lp_summary_init(sum, "multibody");
-  return lp_fail(err, LP_SIM_FAILED, "multibody model not built yet");
+  snprintf(sum->variant, sizeof sum->variant, "%s%s, N = %d, dt = %.3g s",
+           c->solver == LP_MB_STEP ? "dWorldStep" : "QuickStep",
+           c->solver == LP_MB_STEP ? "" : (c->warm_start ? " warm" : " cold"), c->segments,
+           c->dt);
+  sum->t_end = sc->t_end;
+  pthread_once(&ode_once, ode_init);
+  if (!ode_init_ok || !dAllocateODEDataForThread(dAllocateMaskAll)) {
+    snprintf(sum->status, sizeof sum->status, "failed");
+    sum->exit_code = LP_SIM_FAILED;
+    return lp_fail(err, LP_SIM_FAILED, "multibody model failed at t = 0 s: ODE did not initialise");
+  }
+  long messages0 = ode_messages;
+  dRandSetSeed(1); /* QuickStep's row reordering: reproducible runs */
+
+  mb_sim s;
+  int rc = mb_sim_create(&s, sc, err);
+  tracker tk = {sum, 0, 0, 0, 0, 0, 0};
+  double t = 0, e0 = 0, theta = sc->theta0;
+  long steps = 0;
+  mb_obs o;
+  memset(&o, 0, sizeof o);
+  if (rc != LP_OK)
+    goto done;
+
+  /* The release state's contacts (for the observables at t = 0). */
+  if ((rc = mb_collide(&s, err)) != LP_OK)
+    goto done;
+  mb_observe(&s, theta, &o);
+  theta = o.theta;
+  e0 = o.energy;
+  track(&tk, 0, &o);
+  if (traj && (rc = record(traj, &s, 0, &o, err)) != LP_OK)
+    goto done;
+
+  const long nsteps = (long)ceil(sc->t_end / c->dt - 1e-9);
+  long k_out = 1;
+  double prev_vy = o.heavy_vy, prev_y = o.heavy_y;
+  for (long i = 1; i <= nsteps; i++) {
+    if ((rc = mb_step(&s, t, err)) != LP_OK)
+      goto done;
+    steps = i;
+    t = (double)i * c->dt;
+    const dReal *hv = dBodyGetLinearVel(s.heavy);
+    const dReal *hp = dBodyGetPosition(s.heavy);
+    double vy = hv[1], y = hp[1] - s.heavy_y0;
+    if (!c->heavy_fixed) {
+      if (vy < -FALL_SPEED)
+        tk.falling = 1;
+      if (tk.falling && !sum->arrested && vy >= 0 && prev_vy < 0) {
+        double f = -prev_vy / (vy - prev_vy);
+        sum->arrested = 1;
+        sum->arrest_time = t - c->dt + f * c->dt;
+        sum->arrest_drop = -(prev_y + f * (y - prev_y));
+      }
+    }
+    prev_vy = vy;
+    prev_y = y;
+    int out_now = t >= (double)k_out * sc->output_dt - 1e-9 * c->dt || i == nsteps;
+    if (out_now) {
+      mb_observe(&s, theta, &o);
+      theta = o.theta;
+      track(&tk, t, &o);
+      if (traj && (rc = record(traj, &s, t, &o, err)) != LP_OK)
+        goto done;
+      while ((double)k_out * sc->output_dt <= t + 1e-9 * c->dt)
+        k_out++;
+      if (o.contacts > 0 && o.free_length < s.geo.seg_len) {
+        sum->wound = 1;
+        sum->wound_time = t;
+        snprintf(sum->status, sizeof sum->status, "wound");
+        snprintf(sum->status_detail, sizeof sum->status_detail,
+                 "the light bob reached the rod (free length %.3g m) at t = %.6f s",
+                 o.free_length, t);
+        break;
+      }
+    }
+  }
+
+done:
+  sum->steps = steps;
+  sum->t_stop = t;
+  if (s.world) {
+    const dReal *hp = dBodyGetPosition(s.heavy);
+    const dReal *hv = dBodyGetLinearVel(s.heavy);
+    sum->final_drop = -(hp[1] - s.heavy_y0);
+    if (rc == LP_OK && !sum->wound && sum->arrested && !c->heavy_fixed &&
+        fabs(hv[1]) < 10 * FALL_SPEED && fabs(sum->final_drop - sum->arrest_drop) < 1e-3) {
+      snprintf(sum->status, sizeof sum->status, "arrested");
+      snprintf(sum->status_detail, sizeof sum->status_detail,
+               "heavy bob at rest from t = %.6f s to t_end", sum->arrest_time);
+    }
+    double e1 = mb_total_energy(&s);
+    lp_summary_add(sum, "energy_start", e0, "J");
+    lp_summary_add(sum, "energy_change", e1 - e0, "J");
+    lp_summary_add(sum, "friction_work", s.friction_work, "J");
+    lp_summary_add(sum, "energy_unaccounted", e1 - e0 - s.friction_work, "J");
+  }
+  if (!isfinite(sum->max_wrap))
+    sum->max_wrap = lp_release_wrap(sc);
+  if (!isfinite(sum->min_free_length))
+    sum->min_free_length = sc->free_length;
+  lp_summary_add(sum, "max_stretch", tk.max_stretch, "m");
+  lp_summary_add(sum, "max_penetration", tk.max_depth, "m");
+  lp_summary_add(sum, "max_rod_contacts", tk.max_contacts, "");
+  lp_summary_add(sum, "mean_rod_contacts", tk.samples ? tk.contacts_sum / (double)tk.samples : 0,
+                 "");
+  if (sum->arrested)
+    lp_summary_add(sum, "drift_after_arrest", sum->final_drop - sum->arrest_drop, "m");
+  lp_summary_add(sum, "ode_messages", (double)(ode_messages - messages0), "");
+  mb_sim_destroy(&s);
+  if (rc != LP_OK) {
+    snprintf(sum->status, sizeof sum->status, "failed");
+    snprintf(sum->status_detail, sizeof sum->status_detail, "%s", err->msg);
+    sum->exit_code = rc == LP_BAD_INPUT ? LP_BAD_INPUT : LP_SIM_FAILED;
+  }
+  sum->wall_seconds = now_seconds() - wall0;
+  if (steps > 0)
+    lp_summary_add(sum, "wall_per_step", sum->wall_seconds / (double)steps, "s");
+  return rc;
 }

@@ -107,7 +107,7 @@ lp_bad_csv(compare.nan_value "bad.csv:3: column theta: non-finite value 'nan'"
   "${HDR}\\n${ROW0}\\n0.1,0,0,0,0,nan,0,0,0,0\\n")
 lp_bad_csv(compare.inf_value "bad.csv:3: column free_length: non-finite value 'inf'"
   "${HDR}\\n${ROW0}\\n0.1,0,0,0,0,0,0,inf,0,0\\n")
-lp_bad_csv(compare.empty_file "bad.csv: empty file" "")
+lp_bad_csv(compare.empty_file "bad.csv: empty file" "<empty>")
 lp_bad_csv(compare.header_only "bad.csv: no data rows after the header" "${HDR}\\n")
 lp_bad_csv(compare.truncated_row "bad.csv:3: row has 4 fields, the header has 10"
   "${HDR}\\n${ROW0}\\n0.1,-0.01,-0.2,0.")
@@ -121,3 +121,6 @@ lp_cli_case(compare.tolerance_exceeded_exits_1 1 "heavy_y \\[m\\].*EXCEEDED"
             -- compare a.csv b.csv --tol heavy_y=0.1)
 lp_cli_case(compare.writes_json_and_plot 0 "verdict +within" --file a.csv "${HDR}\\n${ROW0}\\n${ROW1}\\n"
             -- sh -c "${LP} compare a.csv a.csv --json r.json --plot p.png && test -s r.json && test -s p.png")
+# lp validate against a given reference trajectory, and its ablation table.
+lp_cli_case(validate.against_reference 0 "wrote ab/ablation.md and ablation.csv" --
+            sh -c "${LP} reduced --preset paper --scenario ${PROJECT_SOURCE_DIR}/scenarios/experiment.ini --out ref.csv >/dev/null && ${LP} validate --reference ref.csv --out-dir v --ablate --ablation-dir ab && test -s v/validation.png && test -s v/report.json && grep -q 'omega = the script' ab/ablation.md")

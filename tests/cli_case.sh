@@ -21,7 +21,11 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cd "$dir" || exit 2
 [ -n "$ini" ] && printf '%b\n' "$ini" > s.ini
-for ((k = 0; k < ${#files[@]}; k += 2)); do printf '%b' "${files[k+1]}" > "${files[k]}"; done
+for ((k = 0; k < ${#files[@]}; k += 2)); do
+  text=${files[k+1]}
+  [ "$text" = "<empty>" ] && text=""  # CMake drops empty arguments
+  printf "%b" "$text" > "${files[k]}"
+done
 if [ "${1:-}" = sh ]; then "$@"; else "$lp" "$@"; fi > out.txt 2> err.txt
 rc=$?
 status=0

@@ -1,0 +1,280 @@
+/* lp validate: the reduced model against the multibody chain on one scenario,
+ * with the divergence report and a plot; --ablate flips each assumption
+ * switch of the reduced model alone and says which one costs the most. */
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "atomic_file.h"
+#include "cli_common.h"
+#include "compare.h"
+#include "csv_out.h"
+#include "run_model.h"
+
+typedef struct validate_opts {
+  lp_cli_scenario scen;
+  const char *out_dir;
+  const char *ablation_dir;
+  const char *reference; /* an existing trajectory instead of running the multibody model */
+  int ablate;
+  lp_tolerances tol;
+} validate_opts;
+
+static lp_reduced_workspace ws;
+
+/* One switch flipped from the preset's value, for the ablation. */
+typedef struct ablation_case {
+  const char *name;  /* what the reduced model then assumes */
+  const char *set;   /* section.key=value */
+} ablation_case;
+
+static const ablation_case ablations[] = {
+    {"baseline (the preset as it is)", NULL},
+    {"omega = the script's constant 1.5 rad/s in eq. 21", "reduced.omega_mode=constant"},
+    {"pi = 3.14159 in l (the script)", "reduced.exact_pi=false"},
+    {"free length from eq. 22 (l = L + y - r(pi + theta))", "reduced.wrap_geometry=paper"},
+    {"friction always e^{+mu sigma} (no slip direction)", "reduced.friction_direction=fixed"},
+    {"no sticking (the heavy bob is never held)", "reduced.sticking=false"},
+    {"eq. 21 as printed (mu not divided out)", "reduced.mu_divided_out=false"},
+    {"whole preset: paper", "reduced.preset=paper"},
+    {"whole preset: paper-code (on this setup)", "reduced.preset=paper-code"},
+};
+
+static int flip_switch(const lp_scenario *base, const char *set, lp_scenario *out, lp_error *err) {
+  *out = *base;
+  if (!set)
+    return LP_OK;
+  static lp_scenario_builder b;
+  memset(&b, 0, sizeof b);
+  b.sc = *base;
+  lp_reduced_switches resolved = base->reduced.sw;
+  if (strncmp(set, "reduced.preset=", 15) == 0)
+    b.sc.reduced.sw = (lp_reduced_switches){-1, -1, -1, -1, -1, -1};
+  else
+    b.sc.reduced.sw = resolved;
+  if (lp_builder_set(&b, set, 0, err) != LP_OK)
+    return err->code;
+  return lp_builder_finish(&b, out, err);
+}
+
+static int run_reduced(const lp_scenario *sc, lp_traj *tr, lp_run_summary *sum, lp_error *err) {
+  return lp_run_model(LP_MODEL_REDUCED, &ws, sc, tr, sum, err);
+}
+
+static int write_ablation(const validate_opts *o, const lp_scenario *base, const lp_traj *mb,
+                          const char *mb_name, lp_error *err) {
+  size_t n = sizeof ablations / sizeof ablations[0];
+  struct result {
+    int ok;
+    char status[160];
+    double final_drop, arrest_drop, rms, div_time, drop_error, max_wrap;
+  } res[sizeof ablations / sizeof ablations[0]];
+  lp_events mb_ev;
+  lp_trajectory_events(mb, &mb_ev);
+  for (size_t i = 0; i < n; i++) {
+    struct result *r = &res[i];
+    memset(r, 0, sizeof *r);
+    lp_scenario sc;
+    lp_traj tr = {0};
+    lp_run_summary sum;
+    lp_error e;
+    lp_error_clear(&e);
+    if (flip_switch(base, ablations[i].set, &sc, &e) == LP_OK && run_reduced(&sc, &tr, &sum, &e) == LP_OK) {
+      lp_compare_report rep;
+      if (lp_compare_trajectories(mb, &tr, &o->tol, &rep, &e) == LP_OK) {
+        r->ok = 1;
+        r->final_drop = rep.ev_b.final_drop;
+        r->arrest_drop = rep.ev_b.arrest_drop;
+        r->rms = rep.ch[LP_CH_HEAVY_Y].rms;
+        r->div_time = rep.ch[LP_CH_HEAVY_Y].divergence_time;
+        r->max_wrap = rep.ev_b.max_wrap;
+        double ref = isfinite(mb_ev.arrest_drop) ? mb_ev.arrest_drop : mb_ev.final_drop;
+        double own = isfinite(r->arrest_drop) ? r->arrest_drop : r->final_drop;
+        r->drop_error = own - ref;
+        snprintf(r->status, sizeof r->status, "%s", sum.status);
+      }
+    }
+    if (!r->ok)
+      snprintf(r->status, sizeof r->status, "failed: %.140s", e.msg);
+    lp_traj_free(&tr);
+  }
+  char path[4200];
+  if (lp_make_dirs(o->ablation_dir, err) != LP_OK)
+    return err->code;
+  lp_atomic_file f;
+  if (lp_atomic_open(&f, lp_path_join(path, sizeof path, o->ablation_dir, "ablation.md"), err))
+    return err->code;
+  FILE *md = f.fp;
+  fprintf(md, "# Which assumption costs the reduced model the most?\n\n"
+              "Regenerate with `lp validate --ablate` (see README). Reference: %s (arrest drop "
+              "%.4f m at %.4f s, final drop %.4f m). Each row flips one switch of the `%s` preset "
+              "alone and compares the reduced trajectory with the reference: heavy_y RMS over the "
+              "common time span, the time heavy_y first differs by more than %.3g m, and the drop "
+              "at arrest (final drop if the model does not stop) minus the reference's.\n\n",
+          mb_name, mb_ev.arrest_drop, mb_ev.arrest_time, mb_ev.final_drop,
+          lp_preset_name(base->reduced.preset), o->tol.value[LP_CH_HEAVY_Y]);
+  fprintf(md, "| assumption | status | drop at arrest (m) | final drop (m) | drop error (m) | "
+              "heavy_y RMS (m) | diverges at (s) | max wrap (rad) |\n|---|---|---|---|---|---|---|---|\n");
+  for (size_t i = 0; i < n; i++) {
+    const struct result *r = &res[i];
+    char div[32], arr[32];
+    if (isfinite(r->div_time))
+      snprintf(div, sizeof div, "%.4f", r->div_time);
+    else
+      snprintf(div, sizeof div, "never");
+    if (isfinite(r->arrest_drop))
+      snprintf(arr, sizeof arr, "%.4f", r->arrest_drop);
+    else
+      snprintf(arr, sizeof arr, "no arrest");
+    if (r->ok)
+      fprintf(md, "| %s | %s | %s | %.4f | %+.4f | %.4f | %s | %.2f |\n", ablations[i].name,
+              r->status, arr, r->final_drop, r->drop_error, r->rms, div, r->max_wrap);
+    else
+      fprintf(md, "| %s | %s | | | | | | |\n", ablations[i].name, r->status);
+  }
+  size_t worst = 0;
+  for (size_t i = 1; i < n - 2; i++)
+    if (res[i].ok && (!res[worst].ok || fabs(res[i].drop_error) > fabs(res[worst].drop_error)))
+      worst = i;
+  fprintf(md, "\nThe single switch that moves the drop furthest from the reference: **%s** "
+              "(drop error %+.4f m against %+.4f m for the baseline).\n",
+          ablations[worst].name, res[worst].drop_error, res[0].drop_error);
+  if (lp_atomic_commit(&f, err) != LP_OK)
+    return err->code;
+  lp_csv_out c;
+  if (lp_csv_out_open(&c, lp_path_join(path, sizeof path, o->ablation_dir, "ablation.csv"), err))
+    return err->code;
+  const char *head[] = {"assumption", "set", "status", "arrest_drop", "final_drop",
+                        "drop_error", "heavy_y_rms", "divergence_time", "max_wrap"};
+  for (int k = 0; k < 9; k++)
+    lp_csv_out_text(&c, head[k]);
+  lp_csv_out_end_row(&c);
+  for (size_t i = 0; i < n; i++) {
+    lp_csv_out_text(&c, ablations[i].name);
+    lp_csv_out_text(&c, ablations[i].set ? ablations[i].set : "");
+    lp_csv_out_text(&c, res[i].status);
+    lp_csv_out_number(&c, res[i].ok ? res[i].arrest_drop : NAN);
+    lp_csv_out_number(&c, res[i].ok ? res[i].final_drop : NAN);
+    lp_csv_out_number(&c, res[i].ok ? res[i].drop_error : NAN);
+    lp_csv_out_number(&c, res[i].ok ? res[i].rms : NAN);
+    lp_csv_out_number(&c, res[i].ok ? res[i].div_time : NAN);
+    lp_csv_out_number(&c, res[i].ok ? res[i].max_wrap : NAN);
+    lp_csv_out_end_row(&c);
+  }
+  if (lp_csv_out_close(&c, err) != LP_OK)
+    return err->code;
+  FILE *in = fopen(lp_path_join(path, sizeof path, o->ablation_dir, "ablation.md"), "r");
+  char line[2048];
+  while (in && fgets(line, sizeof line, in))
+    fputs(line, stdout);
+  if (in)
+    fclose(in);
+  printf("\nwrote %s/ablation.md and ablation.csv\n", o->ablation_dir);
+  return LP_OK;
+}
+
+int lp_cmd_validate(int argc, char **argv) {
+  lp_error err;
+  lp_error_clear(&err);
+  static validate_opts o;
+  o.out_dir = "results/validation";
+  o.ablation_dir = "results/ablation";
+  lp_tolerances_default(&o.tol);
+  for (int i = 1; i < argc; i++) {
+    int used = lp_cli_scenario_option(&o.scen, argc, argv, &i, &err);
+    if (used < 0)
+      return lp_cli_report(&err);
+    if (used)
+      continue;
+    const char *a = argv[i];
+    if (strcmp(a, "--out-dir") == 0) {
+      if (!(o.out_dir = lp_cli_value(argc, argv, &i, &err)))
+        return lp_cli_report(&err);
+    } else if (strcmp(a, "--ablation-dir") == 0) {
+      if (!(o.ablation_dir = lp_cli_value(argc, argv, &i, &err)))
+        return lp_cli_report(&err);
+    } else if (strcmp(a, "--reference") == 0) {
+      if (!(o.reference = lp_cli_value(argc, argv, &i, &err)))
+        return lp_cli_report(&err);
+    } else if (strcmp(a, "--ablate") == 0) {
+      o.ablate = 1;
+    } else if (strcmp(a, "--tol") == 0) {
+      const char *v = lp_cli_value(argc, argv, &i, &err);
+      if (!v || lp_tolerances_parse(&o.tol, v, &err) != LP_OK)
+        return lp_cli_report(&err);
+    } else {
+      lp_fail(&err, LP_BAD_INPUT, "lp validate: unknown option '%s'", a);
+      return lp_cli_report(&err);
+    }
+  }
+  lp_scenario sc;
+  char desc[512];
+  if (lp_cli_build_scenario(&o.scen, LP_BASE_EXPERIMENT, &sc, desc, sizeof desc, &err))
+    return lp_cli_report(&err);
+  if (lp_reduced_workspace_init(&ws, &err) || lp_make_dirs(o.out_dir, &err))
+    return lp_cli_report(&err);
+
+  lp_traj red = {0}, mb = {0};
+  lp_run_summary red_sum, mb_sum;
+  lp_summary_init(&mb_sum, "multibody");
+  char path[4200], mb_name[600];
+  printf("scenario         %s\n\n== reduced model\n", desc);
+  int rc = run_reduced(&sc, &red, &red_sum, &err);
+  snprintf(red_sum.scenario, sizeof red_sum.scenario, "%s", desc);
+  lp_summary_print(&red_sum, stdout);
+  if (rc == LP_OK && o.reference) {
+    snprintf(mb_name, sizeof mb_name, "%s", o.reference);
+    printf("\n== reference trajectory %s\n", o.reference);
+    rc = lp_traj_read_csv(&mb, o.reference, &err);
+  } else if (rc == LP_OK) {
+    snprintf(mb_name, sizeof mb_name, "the multibody chain");
+    printf("\n== multibody model\n");
+    fflush(stdout);
+    rc = lp_run_model(LP_MODEL_MULTIBODY, NULL, &sc, &mb, &mb_sum, &err);
+    snprintf(mb_sum.scenario, sizeof mb_sum.scenario, "%s", desc);
+    lp_summary_print(&mb_sum, stdout);
+  }
+  lp_compare_report rep;
+  if (rc == LP_OK)
+    rc = lp_compare_trajectories(&red, &mb, &o.tol, &rep, &err);
+  const char *name_a = "reduced", *name_b = o.reference ? o.reference : "multibody";
+  if (rc == LP_OK) {
+    printf("\n== divergence (B - A)\n");
+    lp_compare_report_print(&rep, name_a, name_b, stdout);
+    rc = lp_traj_write_csv(&red, lp_path_join(path, sizeof path, o.out_dir, "reduced.csv"), &err);
+  }
+  if (rc == LP_OK && !o.reference)
+    rc = lp_traj_write_csv(&mb, lp_path_join(path, sizeof path, o.out_dir, "multibody.csv"), &err);
+  if (rc == LP_OK) {
+    cJSON *doc = cJSON_CreateObject();
+    cJSON_AddStringToObject(doc, "scenario", desc);
+    lp_summary_to_json(&red_sum, cJSON_AddObjectToObject(doc, "reduced"));
+    if (!o.reference)
+      lp_summary_to_json(&mb_sum, cJSON_AddObjectToObject(doc, "multibody"));
+    lp_compare_report_to_json(&rep, name_a, name_b, cJSON_AddObjectToObject(doc, "divergence"));
+    rc = lp_json_write_file(doc, lp_path_join(path, sizeof path, o.out_dir, "report.json"), &err);
+    cJSON_Delete(doc);
+  }
+  if (rc == LP_OK) {
+    char label_b[64];
+    snprintf(label_b, sizeof label_b, "%s", o.reference ? "reference" : "multibody");
+    char label_a[96];
+    snprintf(label_a, sizeof label_a, "reduced (%s)", lp_preset_name(sc.reduced.preset));
+    rc = lp_compare_plot(&red, &mb, &rep, label_a, label_b,
+                         lp_path_join(path, sizeof path, o.out_dir, "validation.png"), &err);
+  }
+  if (rc == LP_OK)
+    printf("\nwrote %s/: reduced.csv%s, report.json, validation.png\n", o.out_dir,
+           o.reference ? "" : ", multibody.csv");
+  if (rc == LP_OK && o.ablate) {
+    printf("\n== ablation\n");
+    rc = write_ablation(&o, &sc, &mb, mb_name, &err);
+  }
+  if (rc == LP_OK && rep.exceeded_any)
+    lp_fail(&err, LP_EXCEEDED, "the models diverge beyond a --tol tolerance");
+  lp_traj_free(&red);
+  lp_traj_free(&mb);
+  lp_reduced_workspace_free(&ws);
+  return lp_cli_report(&err);
+}
