@@ -1,3 +1,3 @@
-add_executable(lp lp.c cli_common.c run_model.c cmd_reduced.c cmd_multibody.c cmd_paper.c cmd_compare.c cmd_validate.c)
+add_executable(lp lp.c cli_common.c run_model.c cmd_reduced.c cmd_multibody.c cmd_paper.c cmd_compare.c cmd_validate.c cmd_bench.c)
 target_link_libraries(lp PRIVATE lp_compare lp_reduced lp_multibody lp_core)
 target_compile_definitions(lp PRIVATE LP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,10 @@ int lp_integrator_create(lp_integrator *ig, int n, lp_error *err) {
   ig->y = N_VNew_Serial(n, ig->ctx);
   if (!ig->y)
     return lp_fail(err, LP_SIM_FAILED, "N_VNew_Serial failed");
+  /* Fused vector operations: one call per linear combination instead of a
+   * loop of N_VLinearSum, which dominates the cost for a 4-element state. */
+  if (N_VEnableFusedOps_Serial(ig->y, SUNTRUE) != 0)
+    return lp_fail(err, LP_SIM_FAILED, "N_VEnableFusedOps_Serial failed");
   return LP_OK;
 }
 

@@ -1,0 +1,200 @@
+/* lp bench: timing runs, written to results/bench/ with the machine they ran
+ * on. Speed is reported as medians and as ratios taken in one invocation, so
+ * that a noisy machine affects both sides alike. Not part of the tests. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "atomic_file.h"
+#include "cli_common.h"
+#include "run_model.h"
+
+#ifndef LP_SOURCE_DIR
+#define LP_SOURCE_DIR "."
+#endif
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+typedef struct stats {
+  double median, lo, hi; /* over the repeats */
+} stats;
+
+static stats summarize(double *v, int n) {
+  qsort(v, (size_t)n, sizeof *v, cmp_double);
+  stats s = {v[n / 2], v[0], v[n - 1]};
+  return s;
+}
+
+static void machine(char *buf, size_t n) {
+  char model[256] = "unknown CPU";
+  FILE *f = fopen("/proc/cpuinfo", "r");
+  char line[512];
+  while (f && fgets(line, sizeof line, f)) {
+    if (strncmp(line, "model name", 10) == 0) {
+      char *c = strchr(line, ':');
+      if (c) {
+        snprintf(model, sizeof model, "%s", c + 2);
+        model[strcspn(model, "\n")] = '\0';
+      }
+      break;
+    }
+  }
+  if (f)
+    fclose(f);
+  snprintf(buf, n, "%s, %ld cores online", model, sysconf(_SC_NPROCESSORS_ONLN));
+}
+
+/* Microseconds per run of a reduced scenario, one core, solver memory reused. */
+static stats time_reduced(const lp_scenario *sc, int runs, int repeats, long *rhs_per_run,
+                          long *steps_per_run, lp_error *err) {
+  static lp_reduced_workspace ws;
+  static int made;
+  if (!made && lp_reduced_workspace_init(&ws, err) == LP_OK)
+    made = 1;
+  double t[64];
+  lp_run_summary sum;
+  lp_reduced_run(&ws, sc, NULL, &sum, err); /* warm-up */
+  *rhs_per_run = sum.rhs_evals;
+  *steps_per_run = sum.steps;
+  for (int r = 0; r < repeats; r++) {
+    double t0 = now();
+    for (int k = 0; k < runs; k++)
+      lp_reduced_run(&ws, sc, NULL, &sum, err);
+    t[r] = (now() - t0) / runs * 1e6;
+  }
+  return summarize(t, repeats);
+}
+
+/* Runs an external benchmark script that prints "us_per_run nfev". */
+static int external(const char *cmd, double *us, long *nfev) {
+  FILE *p = popen(cmd, "r");
+  if (!p)
+    return -1;
+  char line[512];
+  int ok = -1;
+  while (fgets(line, sizeof line, p))
+    if (sscanf(line, "BENCH %lf %ld", us, nfev) == 2)
+      ok = 0;
+  int st = pclose(p);
+  return st == 0 ? ok : -1;
+}
+
+static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
+  lp_scenario script, experiment;
+  lp_scenario_default_script(&script);
+  lp_reduced_resolve(&script.reduced);
+  lp_scenario_default_experiment(&experiment);
+  lp_reduced_resolve(&experiment.reduced);
+  int runs = quick ? 200 : 5000, repeats = quick ? 3 : 9;
+  long rhs_s, steps_s, rhs_e, steps_e;
+  stats s = time_reduced(&script, runs, repeats, &rhs_s, &steps_s, err);
+  stats e = time_reduced(&experiment, runs, repeats, &rhs_e, &steps_e, err);
+  lp_scenario dp = script;
+  dp.reduced.method = LP_METHOD_ARKODE_DP;
+  long rhs_d, steps_d;
+  stats d = time_reduced(&dp, runs, repeats, &rhs_d, &steps_d, err);
+
+  char cmd[2048];
+  double scipy_us = NAN, octave_us = NAN;
+  long scipy_nfev = 0, octave_nfev = 0;
+  snprintf(cmd, sizeof cmd, "python3 %s/bench/bench_scipy.py %d 2>/dev/null", LP_SOURCE_DIR,
+           quick ? 5 : 50);
+  int have_scipy = external(cmd, &scipy_us, &scipy_nfev) == 0;
+  snprintf(cmd, sizeof cmd,
+           "cd %s/bench && octave --no-gui --quiet --eval 'bench_octave(%d)' 2>/dev/null",
+           LP_SOURCE_DIR, quick ? 5 : 30);
+  int have_octave = external(cmd, &octave_us, &octave_nfev) == 0;
+  /* The harness again, right after, so the ratio compares neighbouring moments. */
+  stats s2 = time_reduced(&script, runs, repeats, &rhs_s, &steps_s, err);
+  double ours = 0.5 * (s.median + s2.median);
+
+  char mach[512], path[4200];
+  machine(mach, sizeof mach);
+  if (lp_make_dirs(out_dir, err) != LP_OK)
+    return err->code;
+  lp_atomic_file f;
+  if (lp_atomic_open(&f, lp_path_join(path, sizeof path, out_dir, "reduced.md"), err))
+    return err->code;
+  FILE *o = f.fp;
+  fprintf(o, "# Reduced model speed\n\nRegenerate with `lp bench reduced` (Release build). "
+             "Machine: %s. One core, solver memory reused across runs (CVodeReInit), summary "
+             "only (no output grid), events and roots on. %d runs per repeat, %d repeats; "
+             "median [min, max].\n\n",
+          mach, runs, repeats);
+  fprintf(o, "| run | method | us per run | runs per second | steps | RHS evaluations |\n"
+             "|---|---|---|---|---|---|\n");
+  fprintf(o, "| default scenario (published script, paper-code, rtol = atol = 1e-8, 0.3 s) | "
+             "CVODE Adams | %.2f [%.2f, %.2f] | %.0f | %ld | %ld |\n",
+          s.median, s.lo, s.hi, 1e6 / s.median, steps_s, rhs_s);
+  fprintf(o, "| same, repeated after the external solvers | CVODE Adams | %.2f [%.2f, %.2f] | "
+             "%.0f | %ld | %ld |\n",
+          s2.median, s2.lo, s2.hi, 1e6 / s2.median, steps_s, rhs_s);
+  fprintf(o, "| default scenario | ARKODE Dormand-Prince 5(4) | %.2f [%.2f, %.2f] | %.0f | %ld | "
+             "%ld |\n",
+          d.median, d.lo, d.hi, 1e6 / d.median, steps_d, rhs_d);
+  fprintf(o, "| experiment, corrected (stick-slip events, 0.4 s) | CVODE Adams | %.2f [%.2f, "
+             "%.2f] | %.0f | %ld | %ld |\n",
+          e.median, e.lo, e.hi, 1e6 / e.median, steps_e, rhs_e);
+  fprintf(o, "\n## Against other solvers on the same equations, same invocation\n\n"
+             "The published script's equations (bench/bench_scipy.py, bench/bench_octave.m), "
+             "integrated to 0.3 s at rtol = atol = 1e-8.\n\n"
+             "| solver | us per run | RHS evaluations | our speed-up |\n|---|---|---|---|\n");
+  fprintf(o, "| lp (CVODE Adams) | %.2f | %ld | 1 |\n", ours, rhs_s);
+  if (have_scipy)
+    fprintf(o, "| SciPy solve_ivp RK45 | %.1f | %ld | %.0fx |\n", scipy_us, scipy_nfev,
+            scipy_us / ours);
+  else
+    fprintf(o, "| SciPy solve_ivp RK45 | not installed (python3-scipy) | | |\n");
+  if (have_octave)
+    fprintf(o, "| GNU Octave ode45 | %.1f | %ld | %.0fx |\n", octave_us, octave_nfev,
+            octave_us / ours);
+  else
+    fprintf(o, "| GNU Octave ode45 | not installed (octave) | | |\n");
+  if (lp_atomic_commit(&f, err) != LP_OK)
+    return err->code;
+  FILE *in = fopen(path, "r");
+  char line[1024];
+  while (in && fgets(line, sizeof line, in))
+    fputs(line, stdout);
+  if (in)
+    fclose(in);
+  return LP_OK;
+}
+
+int lp_cmd_bench(int argc, char **argv) {
+  lp_error err;
+  lp_error_clear(&err);
+  const char *what = NULL, *out_dir = "results/bench";
+  int quick = 0;
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--out-dir") == 0) {
+      if (!(out_dir = lp_cli_value(argc, argv, &i, &err)))
+        return lp_cli_report(&err);
+    } else if (strcmp(argv[i], "--quick") == 0) {
+      quick = 1;
+    } else if (!what && argv[i][0] != '-') {
+      what = argv[i];
+    } else {
+      lp_fail(&err, LP_BAD_INPUT, "lp bench: unknown option '%s'", argv[i]);
+      return lp_cli_report(&err);
+    }
+  }
+  if (!what || strcmp(what, "reduced") == 0)
+    bench_reduced(out_dir, quick, &err);
+  else
+    lp_fail(&err, LP_BAD_INPUT, "lp bench: unknown benchmark '%s' (reduced, multibody, sweep)",
+            what);
+  return lp_cli_report(&err);
+}

@@ -1,0 +1,30 @@
+% The published script's equations through GNU Octave's ode45 at
+% rtol = atol = 1e-8 over 0.3 s, timed for `lp bench reduced`.
+% Prints "BENCH <microseconds per run> <rhs evaluations>".
+function bench_octave(runs)
+  Ms = 0.0004; m = 0.0039; Mu_d = 0.257; g = 9.80665; lambda = 0.00059;
+  rr = 0.0003; L = 0.5; omega = 1.5; M = 0.030732;
+  f = @(t, Y) rhs(t, Y, Ms, m, Mu_d, g, lambda, rr, L, omega, M);
+  opts = odeset('RelTol', 1e-8, 'AbsTol', 1e-8);
+  sol = ode45(f, [0 0.3], [1.57079632679; 0; 0; 0], opts);
+  times = zeros(1, 3);
+  for k = 1:3
+    t0 = tic;
+    for r = 1:runs
+      ode45(f, [0 0.3], [1.57079632679; 0; 0; 0], opts);
+    end
+    times(k) = toc(t0) / runs * 1e6;
+  end
+  printf('BENCH %.3f %d\n', median(times), sol.stats.nfevals);
+end
+
+function dY = rhs(t, Y, Ms, m, Mu_d, g, lambda, rr, L, omega, M)
+  theta = Y(1); dtheta = Y(2); y = Y(3); dy = Y(4);
+  l = L + y - rr*(3.14159 + theta);
+  dl_dt = dy - rr*dtheta;
+  d2theta = (-3/(2*l)) * g * sin(theta) * ((Ms + 2*m)/(Ms + 3*m)) - (2/l) * dtheta * dl_dt;
+  E = exp(Mu_d*(pi + theta));
+  d2y = (Mu_d*m*g*cos(theta)*E + Mu_d*m*l*omega^2*E - Mu_d*M*g) / ...
+        (M*Mu_d + lambda*rr*E - lambda*rr + m*Mu_d*E);
+  dY = [dtheta; d2theta; dy; d2y];
+end
