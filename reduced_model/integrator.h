@@ -26,6 +26,7 @@ typedef struct lp_integrator_problem {
   void *user;
   double rtol, atol;
   long max_steps;     /* per advance call */
+  double t_stop;      /* never step past this time (the end of the run) */
 } lp_integrator_problem;
 
 typedef struct lp_integrator {

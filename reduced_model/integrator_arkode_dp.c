@@ -46,6 +46,7 @@ static int dp_start(lp_integrator *ig, double t0, const double *y0, lp_error *er
   }
   CHECK(ERKStepSStolerances(ig->mem, pb->rtol, pb->atol));
   CHECK(ERKStepSetMaxNumSteps(ig->mem, pb->max_steps));
+  CHECK(ERKStepSetStopTime(ig->mem, pb->t_stop));
   if (pb->nroots > 0 && ig->nroots_set != pb->nroots) {
     CHECK(ERKStepRootInit(ig->mem, pb->nroots, roots_adapter));
     CHECK(ERKStepSetNoInactiveRootWarn(ig->mem));
@@ -58,7 +59,6 @@ static int dp_start(lp_integrator *ig, double t0, const double *y0, lp_error *er
 
 static int dp_advance(lp_integrator *ig, double tout, double *t, int *status, int *roots_found,
                       lp_error *err) {
-  CHECK(ERKStepSetStopTime(ig->mem, tout));
   ig->message[0] = '\0';
   realtype tret = 0;
   int flag = ERKStepEvolve(ig->mem, tout, ig->y, &tret, ARK_NORMAL);

@@ -66,6 +66,7 @@ static int cvode_start(lp_integrator *ig, double t0, const double *y0, lp_error 
   }
   CHECK(CVodeSStolerances(ig->mem, pb->rtol, pb->atol));
   CHECK(CVodeSetMaxNumSteps(ig->mem, pb->max_steps));
+  CHECK(CVodeSetStopTime(ig->mem, pb->t_stop));
   if (pb->nroots > 0 && ig->nroots_set != pb->nroots) {
     CHECK(CVodeRootInit(ig->mem, pb->nroots, roots_adapter));
     CHECK(CVodeSetNoInactiveRootWarn(ig->mem));
@@ -78,7 +79,6 @@ static int cvode_start(lp_integrator *ig, double t0, const double *y0, lp_error 
 
 static int cvode_advance(lp_integrator *ig, double tout, double *t, int *status, int *roots_found,
                          lp_error *err) {
-  CHECK(CVodeSetStopTime(ig->mem, tout));
   ig->message[0] = '\0';
   realtype tret = 0;
   int flag = CVode(ig->mem, tout, ig->y, &tret, CV_NORMAL);

@@ -198,7 +198,7 @@ int lp_reduced_run(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *tra
 
   lp_integrator_problem prob = {LP_REDUCED_NSTATE, rhs,   roots,          NROOTS,
                                 root_directions,   &c,    sc->reduced.rtol, sc->reduced.atol,
-                                sc->reduced.max_steps};
+                                sc->reduced.max_steps, sc->t_end};
   if (lp_integrator_start(&ws->ig, sc->reduced.method, &prob, 0.0, s, err) != LP_OK) {
     fail = err->code;
     goto done;
