@@ -109,11 +109,14 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
   char cmd[2048];
   double scipy_us = NAN, octave_us = NAN;
   long scipy_nfev = 0, octave_nfev = 0;
-  snprintf(cmd, sizeof cmd, "python3 %s/bench/bench_scipy.py %d 2>/dev/null", LP_SOURCE_DIR,
-           quick ? 5 : 50);
+  /* Debian's python3 (with python3-scipy), not whatever python3 is first on PATH. */
+  snprintf(cmd, sizeof cmd,
+           "p=python3; [ -x /usr/bin/python3 ] && p=/usr/bin/python3; $p %s/bench/bench_scipy.py %d "
+           "2>/dev/null",
+           LP_SOURCE_DIR, quick ? 5 : 50);
   int have_scipy = external(cmd, &scipy_us, &scipy_nfev) == 0;
   snprintf(cmd, sizeof cmd,
-           "cd %s/bench && octave --no-gui --quiet --eval 'bench_octave(%d)' 2>/dev/null",
+           "octave --no-gui --quiet %s/bench/bench_octave.m %d 2>/dev/null",
            LP_SOURCE_DIR, quick ? 5 : 30);
   int have_octave = external(cmd, &octave_us, &octave_nfev) == 0;
   /* The harness again, right after, so the ratio compares neighbouring moments. */

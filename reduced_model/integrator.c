@@ -1,5 +1,7 @@
 #include "integrator.h"
 
+#include "nvector_small.h"
+
 #include <string.h>
 
 int lp_integrator_create(lp_integrator *ig, int n, lp_error *err) {
@@ -13,6 +15,7 @@ int lp_integrator_create(lp_integrator *ig, int n, lp_error *err) {
    * loop of N_VLinearSum, which dominates the cost for a 4-element state. */
   if (N_VEnableFusedOps_Serial(ig->y, SUNTRUE) != 0)
     return lp_fail(err, LP_SIM_FAILED, "N_VEnableFusedOps_Serial failed");
+  lp_nvector_small_install(ig->y);
   return LP_OK;
 }
 
