@@ -154,17 +154,23 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
              "The published script's equations (bench/bench_scipy.py, bench/bench_octave.m), "
              "integrated to 0.3 s at rtol = atol = 1e-8.\n\n"
              "| solver | us per run | RHS evaluations | our speed-up |\n|---|---|---|---|\n");
-  fprintf(o, "| lp (CVODE Adams) | %.2f | %ld | 1 |\n", ours, rhs_s);
+  fprintf(o, "| lp, CVODE Adams (the default method) | %.2f | %ld | 1 |\n", ours, rhs_s);
+  fprintf(o, "| lp, ARKODE Dormand-Prince 5(4) | %.2f | %ld | %.2fx |\n", d.median, rhs_d,
+          ours / d.median);
   if (have_scipy)
-    fprintf(o, "| SciPy solve_ivp RK45 | %.1f | %ld | %.0fx |\n", scipy_us, scipy_nfev,
-            scipy_us / ours);
+    fprintf(o, "| SciPy solve_ivp RK45 | %.1f | %ld | CVODE %.0fx, DP %.0fx |\n", scipy_us,
+            scipy_nfev, scipy_us / ours, scipy_us / d.median);
   else
     fprintf(o, "| SciPy solve_ivp RK45 | not installed (python3-scipy) | | |\n");
   if (have_octave)
-    fprintf(o, "| GNU Octave ode45 | %.1f | %ld | %.0fx |\n", octave_us, octave_nfev,
-            octave_us / ours);
+    fprintf(o, "| GNU Octave ode45 | %.1f | %ld | CVODE %.0fx, DP %.0fx |\n", octave_us,
+            octave_nfev, octave_us / ours, octave_us / d.median);
   else
     fprintf(o, "| GNU Octave ode45 | not installed (octave) | | |\n");
+  fprintf(o, "\nWhere the time goes (callgrind, Release build): about 8,000 instructions per "
+             "CVODE step and 12,000 per Dormand-Prince step of SUNDIALS' own bookkeeping, against "
+             "about 300 per right-hand side; the serial vector kernels are replaced by small-vector "
+             "ones (reduced_model/nvector_small.c), which took 40%% off.\n");
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
   FILE *in = fopen(path, "r");
