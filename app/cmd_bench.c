@@ -11,6 +11,10 @@
 #include "atomic_file.h"
 #include "cli_common.h"
 #include "run_model.h"
+#include "sweep.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #ifndef LP_SOURCE_DIR
 #define LP_SOURCE_DIR "."
@@ -182,6 +186,73 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
   return LP_OK;
 }
 
+/* Seconds for every point of the sweep on `threads` threads (no files). */
+static double time_sweep(const lp_sweep *sw, int threads) {
+  double t0 = now();
+#pragma omp parallel num_threads(threads)
+  {
+    lp_reduced_workspace ws;
+    lp_error e;
+    lp_error_clear(&e);
+    lp_reduced_workspace_init(&ws, &e);
+    char **cells = calloc(sw->ncols, sizeof *cells);
+#pragma omp for schedule(dynamic, 1)
+    for (size_t i = 0; i < sw->npoints; i++) {
+      lp_sweep_point(sw, i, &ws, cells);
+      for (size_t c = 0; c < sw->ncols; c++)
+        free(cells[c]);
+    }
+    free(cells);
+    lp_reduced_workspace_free(&ws);
+  }
+  return now() - t0;
+}
+
+static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
+  static lp_sweep sw;
+  sw.models = LP_SWEEP_REDUCED;
+  lp_tolerances_default(&sw.tol);
+  lp_builder_init(&sw.base, LP_BASE_EXPERIMENT);
+  const char *n = quick ? "20" : "100";
+  char a[96], b[96];
+  snprintf(a, sizeof a, "bobs.mass_ratio=4:40:%s", n);
+  snprintf(b, sizeof b, "rod.mu=0.1:0.4:%s", n);
+  if (lp_sweep_add_axis(&sw, a, err) || lp_sweep_add_axis(&sw, b, err) || lp_sweep_prepare(&sw, err))
+    return err->code;
+  int repeats = quick ? 1 : 5;
+  double t1[8], t2[8];
+  for (int r = 0; r < repeats; r++) {
+    t1[r] = time_sweep(&sw, 1);
+    t2[r] = time_sweep(&sw, 2);
+  }
+  stats s1 = summarize(t1, repeats), s2 = summarize(t2, repeats);
+  char mach[512], path[4200];
+  machine(mach, sizeof mach);
+  if (lp_make_dirs(out_dir, err) != LP_OK)
+    return err->code;
+  lp_atomic_file f;
+  if (lp_atomic_open(&f, lp_path_join(path, sizeof path, out_dir, "sweep.md"), err))
+    return err->code;
+  fprintf(f.fp, "# Sweep throughput\n\nRegenerate with `lp bench sweep` (Release build). "
+                "Machine: %s. A %zu-point reduced sweep (M/m 4..40 x mu 0.1..0.4, the experiment, "
+                "corrected preset, summary rows, no files), %d repeats alternating 1 and 2 "
+                "threads; median [min, max].\n\n"
+                "| threads | seconds | points per second | speed-up |\n|---|---|---|---|\n"
+                "| 1 | %.3f [%.3f, %.3f] | %.0f | 1 |\n| 2 | %.3f [%.3f, %.3f] | %.0f | %.2fx |\n",
+          mach, sw.npoints, repeats, s1.median, s1.lo, s1.hi, (double)sw.npoints / s1.median,
+          s2.median, s2.lo, s2.hi, (double)sw.npoints / s2.median, s1.median / s2.median);
+  if (lp_atomic_commit(&f, err) != LP_OK)
+    return err->code;
+  FILE *in = fopen(path, "r");
+  char line[1024];
+  while (in && fgets(line, sizeof line, in))
+    fputs(line, stdout);
+  if (in)
+    fclose(in);
+  lp_sweep_free(&sw);
+  return LP_OK;
+}
+
 int lp_cmd_bench(int argc, char **argv) {
   lp_error err;
   lp_error_clear(&err);
@@ -202,6 +273,8 @@ int lp_cmd_bench(int argc, char **argv) {
   }
   if (!what || strcmp(what, "reduced") == 0)
     bench_reduced(out_dir, quick, &err);
+  else if (strcmp(what, "sweep") == 0)
+    bench_sweep(out_dir, quick, &err);
   else
     lp_fail(&err, LP_BAD_INPUT, "lp bench: unknown benchmark '%s' (reduced, multibody, sweep)",
             what);

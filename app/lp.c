@@ -70,6 +70,7 @@ int main(int argc, char **argv) {
       {"compare", lp_cmd_compare},
       {"validate", lp_cmd_validate},
       {"bench", lp_cmd_bench},
+      {"sweep", lp_cmd_sweep},
   };
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
     if (strcmp(cmd, commands[i].name) == 0)

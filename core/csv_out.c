@@ -20,6 +20,18 @@ void lp_csv_out_text(lp_csv_out *c, const char *text) {
     c->failed = 1;
 }
 
+int lp_csv_write_cell(FILE *fp, const char *text) {
+  if (strpbrk(text, ",\"\r\n") || (text[0] == ' ' || (text[0] && text[strlen(text) - 1] == ' ')))
+    return csv_fwrite(fp, text, strlen(text));
+  return fputs(text, fp) < 0 ? -1 : 0;
+}
+
+void lp_csv_out_cell(lp_csv_out *c, const char *text) {
+  separator(c);
+  if (lp_csv_write_cell(c->file.fp, text) != 0)
+    c->failed = 1;
+}
+
 void lp_csv_out_number(lp_csv_out *c, double value) {
   separator(c);
   if (isfinite(value) && fprintf(c->file.fp, "%.10g", value) < 0)

@@ -1,0 +1,267 @@
+#include "sweep.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static char *text(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static char *text(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int n = vsnprintf(NULL, 0, fmt, ap);
+  va_end(ap);
+  char *s = malloc((size_t)n + 1);
+  if (!s)
+    return NULL;
+  va_start(ap, fmt);
+  vsnprintf(s, (size_t)n + 1, fmt, ap);
+  va_end(ap);
+  return s;
+}
+
+static char *number(double v) { return isfinite(v) ? text("%.10g", v) : text("%s", ""); }
+
+static int parse_double(const char *s, double *out) {
+  char *end;
+  *out = strtod(s, &end);
+  return end != s && *end == '\0' && isfinite(*out) ? 0 : -1;
+}
+
+int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err) {
+  if (sw->naxes >= LP_SWEEP_MAX_AXES)
+    return lp_fail(err, LP_BAD_INPUT, "--vary: at most %d axes", LP_SWEEP_MAX_AXES);
+  lp_sweep_axis *ax = &sw->axes[sw->naxes];
+  memset(ax, 0, sizeof *ax);
+  const char *eq = strchr(spec, '=');
+  const char *dot = strchr(spec, '.');
+  if (!eq || !dot || dot > eq || dot == spec || eq == dot + 1 || eq[1] == '\0')
+    return lp_fail(err, LP_BAD_INPUT,
+                   "--vary '%s': expected section.key=start:stop:count[:log] or section.key=v1,v2,...",
+                   spec);
+  snprintf(ax->section, sizeof ax->section, "%.*s", (int)(dot - spec), spec);
+  snprintf(ax->name, sizeof ax->name, "%.*s", (int)(eq - dot - 1), dot + 1);
+  if (strcmp(ax->section, "bobs") == 0 && strcmp(ax->name, "mass_ratio") == 0)
+    ax->kind = LP_AXIS_MASS_RATIO;
+  else if (strcmp(ax->section, "string") == 0 && strcmp(ax->name, "mass_ratio") == 0)
+    ax->kind = LP_AXIS_STRING_MASS_RATIO;
+  else {
+    const lp_key_def *k = lp_key_find(ax->section, ax->name, NULL);
+    if (!k)
+      return lp_fail(err, LP_BAD_INPUT, "--vary %s.%s: unknown key", ax->section, ax->name);
+    if (k->type == LP_KEY_ENUM || k->type == LP_KEY_BOOL)
+      return lp_fail(err, LP_BAD_INPUT,
+                     "--vary %s.%s: only numeric keys can be swept (run one sweep per choice)",
+                     ax->section, ax->name);
+  }
+  char buf[1024];
+  snprintf(buf, sizeof buf, "%s", eq + 1);
+  if (strchr(buf, ',') || !strchr(buf, ':')) {
+    size_t cap = 8;
+    ax->values = malloc(cap * sizeof *ax->values);
+    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+      if (ax->n == cap)
+        ax->values = realloc(ax->values, (cap *= 2) * sizeof *ax->values);
+      if (parse_double(tok, &ax->values[ax->n]) != 0)
+        return lp_fail(err, LP_BAD_INPUT, "--vary %s.%s: '%s' is not a number", ax->section,
+                       ax->name, tok);
+      ax->n++;
+    }
+  } else {
+    char *parts[5] = {0};
+    int np = 0;
+    for (char *save = NULL, *tok = strtok_r(buf, ":", &save); tok && np < 5;
+         tok = strtok_r(NULL, ":", &save))
+      parts[np++] = tok;
+    double start, stop, count;
+    int log_scale = np == 4 && strcmp(parts[3], "log") == 0;
+    if (!(np == 3 || log_scale) || parse_double(parts[0], &start) || parse_double(parts[1], &stop) ||
+        parse_double(parts[2], &count) || count < 1 || count != floor(count) || count > 1e7)
+      return lp_fail(err, LP_BAD_INPUT,
+                     "--vary %s.%s: expected start:stop:count[:log] with an integer count >= 1",
+                     ax->section, ax->name);
+    if (log_scale && !(start > 0 && stop > 0))
+      return lp_fail(err, LP_BAD_INPUT, "--vary %s.%s: a log range needs start and stop > 0",
+                     ax->section, ax->name);
+    ax->n = (size_t)count;
+    ax->values = malloc(ax->n * sizeof *ax->values);
+    for (size_t k = 0; k < ax->n; k++) {
+      double f = ax->n == 1 ? 0 : (double)k / (double)(ax->n - 1);
+      ax->values[k] = log_scale ? exp(log(start) + f * (log(stop) - log(start)))
+                                : start + f * (stop - start);
+    }
+  }
+  if (ax->n == 0)
+    return lp_fail(err, LP_BAD_INPUT, "--vary %s.%s: no values", ax->section, ax->name);
+  sw->naxes++;
+  return LP_OK;
+}
+
+static const char *const figure_names[] = {"status",    "final_drop",      "arrest_time",
+                                           "arrest_drop", "max_wrap",      "min_free_length",
+                                           "message"};
+#define NFIG (sizeof figure_names / sizeof figure_names[0])
+static const char *const divergence_names[] = {"heavy_y_rms", "heavy_y_max",
+                                               "heavy_y_divergence_time", "light_path_max",
+                                               "drop_difference"};
+#define NDIV (sizeof divergence_names / sizeof divergence_names[0])
+
+int lp_sweep_prepare(lp_sweep *sw, lp_error *err) {
+  if (sw->naxes == 0)
+    return lp_fail(err, LP_BAD_INPUT, "lp sweep: give at least one --vary");
+  sw->npoints = 1;
+  for (size_t a = 0; a < sw->naxes; a++) {
+    if (sw->npoints > (size_t)1e8 / sw->axes[a].n)
+      return lp_fail(err, LP_BAD_INPUT, "lp sweep: more than 1e8 points");
+    sw->npoints *= sw->axes[a].n;
+  }
+  size_t nmodels = sw->models == LP_SWEEP_BOTH ? 2 : 1;
+  sw->ncols = 2 + sw->naxes + nmodels * NFIG + (sw->models == LP_SWEEP_BOTH ? NDIV : 0);
+  sw->header = calloc(sw->ncols, sizeof *sw->header);
+  size_t c = 0;
+  sw->header[c++] = text("point");
+  sw->header[c++] = text("points");
+  for (size_t a = 0; a < sw->naxes; a++)
+    sw->header[c++] = text("%s.%s", sw->axes[a].section, sw->axes[a].name);
+  for (int m = 0; m < 2; m++) {
+    if (!(sw->models & (1 << m)))
+      continue;
+    for (size_t f = 0; f < NFIG; f++)
+      sw->header[c++] = text("%s_%s", m == 0 ? "reduced" : "multibody", figure_names[f]);
+  }
+  if (sw->models == LP_SWEEP_BOTH)
+    for (size_t f = 0; f < NDIV; f++)
+      sw->header[c++] = text("%s", divergence_names[f]);
+  return LP_OK;
+}
+
+void lp_sweep_free(lp_sweep *sw) {
+  for (size_t a = 0; a < sw->naxes; a++)
+    free(sw->axes[a].values);
+  for (size_t c = 0; c < sw->ncols && sw->header; c++)
+    free(sw->header[c]);
+  free(sw->header);
+  sw->header = NULL;
+  sw->naxes = 0;
+}
+
+/* Axis values of point i: the last axis varies fastest. */
+static void point_values(const lp_sweep *sw, size_t i, double *v) {
+  for (size_t a = sw->naxes; a-- > 0;) {
+    v[a] = sw->axes[a].values[i % sw->axes[a].n];
+    i /= sw->axes[a].n;
+  }
+}
+
+int lp_sweep_scenario(const lp_sweep *sw, size_t i, lp_scenario *sc, lp_error *err) {
+  lp_scenario_builder *b = malloc(sizeof *b);
+  if (!b)
+    return lp_fail(err, LP_BAD_INPUT, "out of memory");
+  *b = sw->base;
+  double v[LP_SWEEP_MAX_AXES];
+  point_values(sw, i, v);
+  int rc = LP_OK;
+  for (size_t a = 0; a < sw->naxes && rc == LP_OK; a++) {
+    const lp_sweep_axis *ax = &sw->axes[a];
+    if (ax->kind != LP_AXIS_KEY)
+      continue;
+    char value[64];
+    snprintf(value, sizeof value, "%.17g", v[a]);
+    lp_key_origin o = {"--vary point", (int)i, 0}; /* names the point in messages */
+    rc = lp_builder_set_value(b, ax->section, ax->name, value, o, err);
+  }
+  /* Ratios after the keys they multiply, whatever the axis order. */
+  for (size_t a = 0; a < sw->naxes && rc == LP_OK; a++) {
+    const lp_sweep_axis *ax = &sw->axes[a];
+    if (ax->kind == LP_AXIS_KEY)
+      continue;
+    if (!(v[a] > 0) && ax->kind == LP_AXIS_MASS_RATIO)
+      rc = lp_fail(err, LP_BAD_INPUT, "--vary bobs.mass_ratio: %g must be > 0", v[a]);
+    else if (!(v[a] >= 0))
+      rc = lp_fail(err, LP_BAD_INPUT, "--vary string.mass_ratio: %g must be >= 0", v[a]);
+    else if (ax->kind == LP_AXIS_MASS_RATIO)
+      b->sc.heavy_mass = v[a] * b->sc.light_mass;
+    else {
+      b->sc.string_mass = v[a] * b->sc.light_mass;
+      b->sc.linear_density = b->sc.string_mass / b->sc.string_length;
+    }
+  }
+  if (rc == LP_OK)
+    rc = lp_builder_finish(b, sc, err);
+  free(b);
+  return rc;
+}
+
+/* Cells of one model's figures. */
+static void model_cells(char **cells, const lp_run_summary *s, int rc, const lp_error *err) {
+  const char *status = rc == LP_BAD_INPUT ? "bad-input" : rc ? "failed" : s->status;
+  cells[0] = text("%s", status);
+  if (rc == LP_BAD_INPUT) {
+    for (size_t f = 1; f + 1 < NFIG; f++)
+      cells[f] = text("%s", "");
+  } else {
+    cells[1] = number(s->final_drop);
+    cells[2] = number(s->arrested ? s->arrest_time : NAN);
+    cells[3] = number(s->arrested ? s->arrest_drop : NAN);
+    cells[4] = number(s->max_wrap);
+    cells[5] = number(s->min_free_length);
+  }
+  cells[NFIG - 1] = text("%s", rc ? err->msg : s->status_detail);
+}
+
+int lp_sweep_point(const lp_sweep *sw, size_t i, lp_reduced_workspace *ws, char **cells) {
+  size_t c = 0;
+  cells[c++] = text("%zu", i);
+  cells[c++] = text("%zu", sw->npoints);
+  double v[LP_SWEEP_MAX_AXES];
+  point_values(sw, i, v);
+  for (size_t a = 0; a < sw->naxes; a++)
+    cells[c++] = text("%.10g", v[a]);
+  lp_scenario sc;
+  lp_error err;
+  lp_error_clear(&err);
+  int bad = lp_sweep_scenario(sw, i, &sc, &err);
+  int failed = bad != LP_OK;
+  int both = sw->models == LP_SWEEP_BOTH;
+  lp_traj tr[2] = {{0}, {0}};
+  lp_run_summary sum[2];
+  int rc[2] = {bad, bad};
+  for (int m = 0; m < 2; m++) {
+    if (!(sw->models & (1 << m)))
+      continue;
+    lp_error e;
+    lp_error_clear(&e);
+    if (bad != LP_OK) {
+      e = err;
+      lp_summary_init(&sum[m], "");
+    } else {
+      rc[m] = lp_run_model(m == 0 ? LP_MODEL_REDUCED : LP_MODEL_MULTIBODY, ws, &sc,
+                           both ? &tr[m] : NULL, &sum[m], &e);
+    }
+    failed |= rc[m] != LP_OK;
+    model_cells(cells + c, &sum[m], rc[m], &e);
+    c += NFIG;
+  }
+  if (both) {
+    lp_compare_report rep;
+    lp_error e;
+    lp_error_clear(&e);
+    int ok = rc[0] == LP_OK && rc[1] == LP_OK &&
+             lp_compare_trajectories(&tr[0], &tr[1], &sw->tol, &rep, &e) == LP_OK;
+    if (ok) {
+      double d0 = sum[0].arrested ? sum[0].arrest_drop : sum[0].final_drop;
+      double d1 = sum[1].arrested ? sum[1].arrest_drop : sum[1].final_drop;
+      cells[c++] = number(rep.ch[LP_CH_HEAVY_Y].rms);
+      cells[c++] = number(rep.ch[LP_CH_HEAVY_Y].max_abs);
+      cells[c++] = number(rep.ch[LP_CH_HEAVY_Y].divergence_time);
+      cells[c++] = number(rep.path_max);
+      cells[c++] = number(d1 - d0);
+    } else {
+      for (size_t f = 0; f < NDIV; f++)
+        cells[c++] = text("%s", "");
+    }
+  }
+  lp_traj_free(&tr[0]);
+  lp_traj_free(&tr[1]);
+  return failed;
+}

@@ -1,0 +1,51 @@
+/* Parameter sweeps: a grid of scenarios (the product of --vary axes), each
+ * point run by one or both models, one output row per point. Rows are kept as
+ * text cells so that a sharded, resumed or merged sweep writes the same bytes
+ * as a single run. */
+#ifndef LP_SWEEP_H
+#define LP_SWEEP_H
+
+#include "compare.h"
+#include "run_model.h"
+
+#define LP_SWEEP_MAX_AXES 8
+
+enum { LP_SWEEP_REDUCED = 1, LP_SWEEP_MULTIBODY = 2, LP_SWEEP_BOTH = 3 };
+
+/* Keys that are not scenario keys but set them: bobs.mass_ratio sets M = r m;
+ * string.mass_ratio sets the string mass to r m (and lambda to mass/length). */
+enum { LP_AXIS_KEY, LP_AXIS_MASS_RATIO, LP_AXIS_STRING_MASS_RATIO };
+
+typedef struct lp_sweep_axis {
+  char section[32], name[64];
+  int kind;
+  size_t n;
+  double *values;
+} lp_sweep_axis;
+
+typedef struct lp_sweep {
+  lp_scenario_builder base; /* defaults, file and --set applied */
+  size_t naxes;
+  lp_sweep_axis axes[LP_SWEEP_MAX_AXES];
+  size_t npoints;
+  int models;
+  lp_tolerances tol;
+  size_t ncols;
+  char **header;
+} lp_sweep;
+
+/* "key=start:stop:count", "key=start:stop:count:log" or "key=v1,v2,...". */
+int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err);
+/* Counts the grid and names the output columns. */
+int lp_sweep_prepare(lp_sweep *sw, lp_error *err);
+void lp_sweep_free(lp_sweep *sw);
+
+/* Runs point i and fills its ncols cells (malloc'd strings). ws is the
+ * calling thread's reduced-model workspace. Never fails: a failed point is a
+ * row with its status and message. Returns 1 if the point failed. */
+int lp_sweep_point(const lp_sweep *sw, size_t i, lp_reduced_workspace *ws, char **cells);
+
+/* The scenario of point i (for callers that want to run it themselves). */
+int lp_sweep_scenario(const lp_sweep *sw, size_t i, lp_scenario *sc, lp_error *err);
+
+#endif

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# lp sweep's promises, each checked against an unsharded, uninterrupted,
+# single-thread run of the same grid (byte for byte):
+#   threads   1 and 2 threads give the same file
+#   shards    two shards run under GNU parallel, merged, give the same file
+#   resume    a sweep killed with SIGINT keeps its finished rows, --resume completes it
+#   failures  a bad point is a row with its status and message; the others run
+set -u
+lp=$1 case=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cd "$dir" || exit 2
+fail() { echo "FAIL: $*"; exit 1; }
+grid=(--preset corrected --vary bobs.mass_ratio=3:40:25 --vary rod.mu=0.05:0.5:16)
+case $case in
+  threads)
+    "$lp" sweep "${grid[@]}" --threads 1 --out one.csv > /dev/null || fail "1-thread sweep"
+    "$lp" sweep "${grid[@]}" --threads 2 --out two.csv > /dev/null || fail "2-thread sweep"
+    cmp one.csv two.csv || fail "1 and 2 threads differ"
+    [ "$(wc -l < one.csv)" = 401 ] || fail "expected 400 rows and a header"
+    grep -q ",arrested," one.csv || fail "no arrested point in the grid"
+    echo "ok: 400 points, 1 and 2 threads identical" ;;
+  shards)
+    command -v parallel > /dev/null || fail "GNU parallel (Debian package parallel) is not installed"
+    "$lp" sweep "${grid[@]}" --threads 1 --out all.csv > /dev/null || fail "unsharded sweep"
+    parallel --will-cite "$lp" sweep "${grid[@]}" --threads 1 --shard {}/2 --out shard{}.csv \
+      ::: 1 2 > /dev/null || fail "parallel shards"
+    [ "$(wc -l < shard1.csv)" = 201 ] && [ "$(wc -l < shard2.csv)" = 201 ] || fail "shard sizes"
+    "$lp" sweep merge --out merged.csv shard2.csv shard1.csv || fail "merge"
+    cmp all.csv merged.csv || fail "merged shards differ from the unsharded sweep"
+    if "$lp" sweep merge --out bad.csv shard1.csv 2> err.txt; then fail "merge of one shard of two"; fi
+    grep -q "hold 200 of 400 points" err.txt || fail "merge did not say what is missing"
+    echo "ok: 2 shards under GNU parallel merge to the unsharded sweep" ;;
+  resume)
+    big=(--preset corrected --vary bobs.mass_ratio=3:40:200 --vary rod.mu=0.05:0.5:100)
+    "$lp" sweep "${big[@]}" --threads 1 --out full.csv > /dev/null || fail "uninterrupted sweep"
+    "$lp" sweep "${big[@]}" --threads 2 --out cut.csv > /dev/null &
+    pid=$!
+    for _ in $(seq 100); do
+      [ -f cut.csv.journal ] && [ "$(wc -l < cut.csv.journal)" -gt 2000 ] && break
+      sleep 0.05
+    done
+    kill -INT $pid; wait $pid
+    rc=$?
+    [ $rc -ne 0 ] || fail "the sweep finished before it could be interrupted"
+    [ -f cut.csv ] && fail "an interrupted sweep left a partial cut.csv"
+    rows=$(($(wc -l < cut.csv.journal) - 1))
+    [ $rows -gt 0 ] && [ $rows -lt 20000 ] || fail "journal holds $rows rows"
+    # Every finished row is intact: it appears verbatim in the uninterrupted sweep.
+    tail -n +2 cut.csv.journal | head -n $((rows - 1)) | sort > journal_rows.txt
+    tail -n +2 full.csv | sort > full_rows.txt
+    [ -z "$(comm -23 journal_rows.txt full_rows.txt)" ] || fail "journal rows differ from the sweep's"
+    "$lp" sweep "${big[@]}" --threads 2 --resume --out cut.csv > resume.txt || fail "resume"
+    grep -Eq "resumed" resume.txt || fail "resume did not report the resumed points"
+    cmp full.csv cut.csv || fail "resumed sweep differs from the uninterrupted one"
+    [ -f cut.csv.journal ] && fail "journal left after a finished sweep"
+    echo "ok: interrupted after $rows rows (exit $rc), resumed to the identical file" ;;
+  failures)
+    "$lp" sweep --preset corrected --vary rod.radius=-0.001,0.003 --vary bobs.mass_ratio=5,2000 \
+      --out f.csv > out.txt || fail "a sweep with bad points must still succeed"
+    [ "$(wc -l < f.csv)" = 5 ] || fail "every point needs its row"
+    grep -q '^0,4,-0.001,5,bad-input,.*rod radius must be > 0' f.csv || fail "bad point row"
+    grep -q '^2,4,0.003,5,arrested,' f.csv || fail "good point row"
+    grep -q "2 failed" out.txt || fail "the summary counts the failed points"
+    echo "ok: bad points recorded, good points run" ;;
+  *) fail "unknown case $case" ;;
+esac
