@@ -10,9 +10,18 @@ endif()
 
 option(LP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LP_OPENMP "Parallel sweeps with OpenMP" ON)
+option(LP_FUZZ "Build the libFuzzer targets (clang; implies ASan and UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_definitions(_DEFAULT_SOURCE)
+if(LP_FUZZ OR LP_SANITIZE)
+  add_compile_definitions(LP_WITH_ASAN)
+endif()
+if(LP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(LP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)

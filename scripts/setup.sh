@@ -6,8 +6,17 @@ packages=(
   build-essential cmake pkg-config
   libode-dev libsundials-dev libcsv-dev libinih-dev libcjson-dev
   libplplot-dev plplot-driver-cairo
-  python3 parallel
+  python3 parallel valgrind
 )
+# Optional groups: `setup.sh fuzz` adds clang's libFuzzer, `setup.sh bench` the
+# other solvers lp bench compares against.
+for group in "$@"; do
+  case $group in
+    fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    bench) packages+=(python3-scipy octave) ;;
+    *) echo "setup.sh: unknown group $group (fuzz, bench)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

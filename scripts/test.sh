@@ -1,16 +1,26 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, builds the Release and the
-# ASan+UBSan flavours, and runs ctest in both.
+# ASan+UBSan flavours and runs ctest in both (the valgrind-labelled subset in
+# the Release build only), then fuzzes the scenario loader and the CSV reader
+# for FUZZ_SECONDS each (default 60) with libFuzzer.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/scripts/setup.sh"
+"$root/scripts/setup.sh" fuzz
 mkdir -p "$root/build"
+jobs=$(nproc)
 status=0
 for flavour in release asan; do
   echo "== $flavour build"
-  "$root/scripts/build.sh" "$flavour"
+  "$root/scripts/build.sh" "$flavour" > "$root/build/$flavour.build.log" 2>&1 \
+    || { tail -40 "$root/build/$flavour.build.log"; exit 1; }
   echo "== $flavour tests"
-  (cd "$root/build/$flavour" && ctest --output-on-failure -j "$(nproc)" --timeout 900) || status=1
+  exclude=()
+  [ "$flavour" = asan ] && exclude=(-LE valgrind)
+  (cd "$root/build/$flavour" && ctest --output-on-failure -j "$jobs" --timeout 900 "${exclude[@]}") \
+    || status=1
 done
-[ $status = 0 ] && echo "test.sh: all tests passed in both builds" || echo "test.sh: FAILURES (see above)"
+echo "== fuzzing"
+"$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-60}" || status=1
+[ $status = 0 ] && echo "test.sh: all tests passed in both builds, fuzzers clean" \
+  || echo "test.sh: FAILURES (see above)"
 exit $status

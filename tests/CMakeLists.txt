@@ -1,4 +1,5 @@
 # Tests assert physics; see tests/README.md for where each expected value comes from.
+add_subdirectory(fuzz)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/multibody/CMakeLists.txt)
   add_subdirectory(multibody)
 endif()
@@ -131,3 +132,28 @@ endforeach()
 lp_cli_case(sweep.bad_vary 2 "--vary rod.mu: expected start:stop:count" -- sweep --vary rod.mu=1:2 --out s.csv)
 lp_cli_case(sweep.unknown_vary_key 2 "--vary rod.colour: unknown key" -- sweep --vary rod.colour=1,2 --out s.csv)
 lp_cli_case(sweep.bad_shard 2 "--shard '3/2': expected K/N" -- sweep --vary rod.mu=0.1,0.2 --shard 3/2 --out s.csv)
+lp_test(test_random_reduced)
+add_test(NAME robust.random_reduced_2000 COMMAND test_random_reduced 2000)
+# Output faults: full disk, read-only file system, SIGTERM in a sweep (root: tmpfs mounts).
+foreach(case disk_full read_only sweep_sigterm)
+  add_test(NAME fault.${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fault_cases.sh ${LP} ${case})
+  set_tests_properties(fault.${case} PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endforeach()
+# Memory: a subset under valgrind memcheck (label valgrind; not in sanitizer builds).
+if(NOT LP_SANITIZE AND NOT LP_FUZZ)
+  set(VG ${CMAKE_CURRENT_SOURCE_DIR}/valgrind_run.sh)
+  add_test(NAME valgrind.reduced_paper_code COMMAND ${VG} ${LP} reduced --out t.csv --json s.json)
+  add_test(NAME valgrind.reduced_corrected COMMAND ${VG} ${LP} reduced --preset corrected --out t.csv)
+  add_test(NAME valgrind.reduced_arkode COMMAND ${VG} ${LP} reduced --set reduced.method=arkode-dp --out t.csv)
+  add_test(NAME valgrind.bad_input COMMAND sh -c "${VG} ${LP} reduced --set rod.radius=-1; test $? = 2")
+  add_test(NAME valgrind.sweep COMMAND ${VG} ${LP} sweep --threads 1 --preset corrected
+           --vary bobs.mass_ratio=4:40:4 --vary rod.mu=0.1,0.3 --out s.csv)
+  add_test(NAME valgrind.compare_plot COMMAND ${VG} sh -c
+           "${LP} reduced --out a.csv >/dev/null && ${LP} reduced --preset paper --out b.csv >/dev/null && ${LP} compare a.csv b.csv --json r.json --plot p.png")
+  add_test(NAME valgrind.test_compare COMMAND ${VG} $<TARGET_FILE:test_compare>)
+  add_test(NAME valgrind.test_scenario_files COMMAND ${VG} $<TARGET_FILE:test_scenario_files>
+           ${PROJECT_SOURCE_DIR}/scenarios/script.ini ${PROJECT_SOURCE_DIR}/scenarios/experiment.ini)
+  set_tests_properties(valgrind.reduced_paper_code valgrind.reduced_corrected valgrind.reduced_arkode
+                       valgrind.bad_input valgrind.sweep valgrind.compare_plot valgrind.test_compare
+                       valgrind.test_scenario_files PROPERTIES LABELS valgrind)
+endif()
