@@ -8,6 +8,7 @@ lp=$1 case=$2
 dir=$(mktemp -d)
 mnt="$dir/mnt"
 mkdir -p "$mnt"
+cd "$dir" || exit 2
 cleanup() { umount "$mnt" 2>/dev/null; rm -rf "$dir"; }
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -43,7 +44,7 @@ case $case in
     [ $? = 2 ] && grep -q "cannot create directory: Read-only file system" err.txt || fail "paper"
     echo "ok: read-only output gives exit 2 and changes nothing" ;;
   sweep_sigterm)
-    cd "$dir" || exit 2
+
     grid=(--preset corrected --vary bobs.mass_ratio=3:40:100 --vary rod.mu=0.05:0.5:100)
     "$lp" sweep "${grid[@]}" --threads 2 --out s.csv > /dev/null &
     pid=$!
