@@ -26,6 +26,15 @@ static double now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static void print_file(const char *path) {
+  FILE *in = fopen(path, "r");
+  char line[1024];
+  while (in && fgets(line, sizeof line, in))
+    fputs(line, stdout);
+  if (in)
+    fclose(in);
+}
+
 static int cmp_double(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -177,12 +186,7 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
              "ones (reduced_model/nvector_small.c), which took 40%% off.\n");
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
-  FILE *in = fopen(path, "r");
-  char line[1024];
-  while (in && fgets(line, sizeof line, in))
-    fputs(line, stdout);
-  if (in)
-    fclose(in);
+  print_file(path);
   return LP_OK;
 }
 
@@ -243,12 +247,7 @@ static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
           s2.median, s2.lo, s2.hi, (double)sw.npoints / s2.median, s1.median / s2.median);
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
-  FILE *in = fopen(path, "r");
-  char line[1024];
-  while (in && fgets(line, sizeof line, in))
-    fputs(line, stdout);
-  if (in)
-    fclose(in);
+  print_file(path);
   lp_sweep_free(&sw);
   return LP_OK;
 }

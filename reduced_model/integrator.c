@@ -2,6 +2,7 @@
 
 #include "nvector_small.h"
 
+#include <stdio.h>
 #include <string.h>
 
 int lp_integrator_create(lp_integrator *ig, int n, lp_error *err) {
@@ -43,4 +44,19 @@ void lp_integrator_destroy(lp_integrator *ig) {
   if (ig->ctx)
     SUNContext_Free(&ig->ctx);
   memset(ig, 0, sizeof *ig);
+}
+
+int lp_integrator_rhs(realtype t, N_Vector y, N_Vector dy, void *ud) {
+  lp_integrator *ig = ud;
+  return ig->prob.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(dy), ig->prob.user);
+}
+
+int lp_integrator_roots(realtype t, N_Vector y, realtype *g, void *ud) {
+  lp_integrator *ig = ud;
+  return ig->prob.roots(t, N_VGetArrayPointer(y), g, ig->prob.user);
+}
+
+void lp_integrator_error(int code, const char *module, const char *function, char *msg, void *ud) {
+  lp_integrator *ig = ud;
+  snprintf(ig->message, sizeof ig->message, "%s %s (%d): %s", module, function, code, msg);
 }

@@ -68,4 +68,11 @@ int lp_integrator_start(lp_integrator *ig, lp_method method, const lp_integrator
 static inline double *lp_integrator_state(lp_integrator *ig) { return N_VGetArrayPointer(ig->y); }
 void lp_integrator_destroy(lp_integrator *ig);
 
+/* The callbacks both backends hand to SUNDIALS (CVODE's and ARKODE's function
+ * types agree): user data is the lp_integrator. */
+int lp_integrator_rhs(realtype t, N_Vector y, N_Vector dy, void *ud);
+int lp_integrator_roots(realtype t, N_Vector y, realtype *g, void *ud);
+/* Keeps SUNDIALS' own diagnosis for the failure message. */
+void lp_integrator_error(int code, const char *module, const char *function, char *msg, void *ud);
+
 #endif

@@ -6,21 +6,7 @@
 
 #include "integrator.h"
 
-static int rhs_adapter(realtype t, N_Vector y, N_Vector dy, void *ud) {
-  lp_integrator *ig = ud;
-  return ig->prob.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(dy), ig->prob.user);
-}
 
-static int roots_adapter(realtype t, N_Vector y, realtype *g, void *ud) {
-  lp_integrator *ig = ud;
-  return ig->prob.roots(t, N_VGetArrayPointer(y), g, ig->prob.user);
-}
-
-static void error_handler(int code, const char *module, const char *function, char *msg,
-                          void *ud) {
-  lp_integrator *ig = ud;
-  snprintf(ig->message, sizeof ig->message, "%s %s (%d): %s", module, function, code, msg);
-}
 
 #define CHECK(call)                                                                                \
   do {                                                                                             \
@@ -35,20 +21,20 @@ static int dp_start(lp_integrator *ig, double t0, const double *y0, lp_error *er
   for (int i = 0; i < pb->n; i++)
     y[i] = y0[i];
   if (!ig->mem) {
-    ig->mem = ERKStepCreate(rhs_adapter, t0, ig->y, ig->ctx);
+    ig->mem = ERKStepCreate(lp_integrator_rhs, t0, ig->y, ig->ctx);
     if (!ig->mem)
       return lp_fail(err, LP_SIM_FAILED, "ERKStepCreate failed");
     CHECK(ERKStepSetUserData(ig->mem, ig));
-    CHECK(ERKStepSetErrHandlerFn(ig->mem, error_handler, ig));
+    CHECK(ERKStepSetErrHandlerFn(ig->mem, lp_integrator_error, ig));
     CHECK(ERKStepSetTableNum(ig->mem, ARKODE_DORMAND_PRINCE_7_4_5));
   } else {
-    CHECK(ERKStepReInit(ig->mem, rhs_adapter, t0, ig->y));
+    CHECK(ERKStepReInit(ig->mem, lp_integrator_rhs, t0, ig->y));
   }
   CHECK(ERKStepSStolerances(ig->mem, pb->rtol, pb->atol));
   CHECK(ERKStepSetMaxNumSteps(ig->mem, pb->max_steps));
   CHECK(ERKStepSetStopTime(ig->mem, pb->t_stop));
   if (pb->nroots > 0 && ig->nroots_set != pb->nroots) {
-    CHECK(ERKStepRootInit(ig->mem, pb->nroots, roots_adapter));
+    CHECK(ERKStepRootInit(ig->mem, pb->nroots, lp_integrator_roots));
     CHECK(ERKStepSetNoInactiveRootWarn(ig->mem));
     ig->nroots_set = pb->nroots;
   }

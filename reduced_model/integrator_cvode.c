@@ -10,22 +10,7 @@
 
 #include "integrator.h"
 
-static int rhs_adapter(realtype t, N_Vector y, N_Vector dy, void *ud) {
-  lp_integrator *ig = ud;
-  return ig->prob.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(dy), ig->prob.user);
-}
 
-static int roots_adapter(realtype t, N_Vector y, realtype *g, void *ud) {
-  lp_integrator *ig = ud;
-  return ig->prob.roots(t, N_VGetArrayPointer(y), g, ig->prob.user);
-}
-
-/* SUNDIALS reports its own diagnosis; keep it for the failure message. */
-static void error_handler(int code, const char *module, const char *function, char *msg,
-                          void *ud) {
-  lp_integrator *ig = ud;
-  snprintf(ig->message, sizeof ig->message, "%s %s (%d): %s", module, function, code, msg);
-}
 
 #define CHECK(call)                                                                                \
   do {                                                                                             \
@@ -44,9 +29,9 @@ static int cvode_start(lp_integrator *ig, double t0, const double *y0, lp_error 
     ig->mem = CVodeCreate(lmm, ig->ctx);
     if (!ig->mem)
       return lp_fail(err, LP_SIM_FAILED, "CVodeCreate failed");
-    CHECK(CVodeInit(ig->mem, rhs_adapter, t0, ig->y));
+    CHECK(CVodeInit(ig->mem, lp_integrator_rhs, t0, ig->y));
     CHECK(CVodeSetUserData(ig->mem, ig));
-    CHECK(CVodeSetErrHandlerFn(ig->mem, error_handler, ig));
+    CHECK(CVodeSetErrHandlerFn(ig->mem, lp_integrator_error, ig));
     if (lmm == CV_ADAMS) {
       ig->nls = SUNNonlinSol_FixedPoint(ig->y, 0, ig->ctx);
       if (!ig->nls)
@@ -68,7 +53,7 @@ static int cvode_start(lp_integrator *ig, double t0, const double *y0, lp_error 
   CHECK(CVodeSetMaxNumSteps(ig->mem, pb->max_steps));
   CHECK(CVodeSetStopTime(ig->mem, pb->t_stop));
   if (pb->nroots > 0 && ig->nroots_set != pb->nroots) {
-    CHECK(CVodeRootInit(ig->mem, pb->nroots, roots_adapter));
+    CHECK(CVodeRootInit(ig->mem, pb->nroots, lp_integrator_roots));
     CHECK(CVodeSetNoInactiveRootWarn(ig->mem));
     ig->nroots_set = pb->nroots;
   }

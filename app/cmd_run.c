@@ -1,11 +1,12 @@
-/* lp reduced: the report's reduced equations for one scenario. */
+/* lp reduced and lp multibody: one model on one scenario, the summary on
+ * stdout, the trajectory and the JSON summary where asked. */
 #include <stdio.h>
 #include <string.h>
 
 #include "cli_common.h"
-#include "reduced_model.h"
+#include "run_model.h"
 
-int lp_cmd_reduced(int argc, char **argv) {
+static int run_one(int argc, char **argv, lp_model_kind kind) {
   lp_error err;
   lp_error_clear(&err);
   static lp_cli_scenario opts;
@@ -23,23 +24,21 @@ int lp_cmd_reduced(int argc, char **argv) {
       if (!(json = lp_cli_value(argc, argv, &i, &err)))
         return lp_cli_report(&err);
     } else {
-      lp_fail(&err, LP_BAD_INPUT, "lp reduced: unknown option '%s'", argv[i]);
+      lp_fail(&err, LP_BAD_INPUT, "lp %s: unknown option '%s'", lp_model_name(kind), argv[i]);
       return lp_cli_report(&err);
     }
   }
   lp_scenario sc;
   char desc[512];
-  if (lp_cli_build_scenario(&opts, LP_BASE_SCRIPT, &sc, desc, sizeof desc, &err) != LP_OK)
+  lp_base base = kind == LP_MODEL_REDUCED ? LP_BASE_SCRIPT : LP_BASE_EXPERIMENT;
+  if (lp_cli_build_scenario(&opts, base, &sc, desc, sizeof desc, &err) != LP_OK)
     return lp_cli_report(&err);
-
-  lp_reduced_workspace ws;
+  lp_reduced_workspace ws = {0};
   lp_traj traj = {0};
   lp_run_summary sum;
-  int rc = lp_reduced_workspace_init(&ws, &err);
-  if (rc == LP_OK && out)
-    rc = lp_reduced_traj_init(&traj, &err);
+  int rc = kind == LP_MODEL_REDUCED ? lp_reduced_workspace_init(&ws, &err) : LP_OK;
   if (rc == LP_OK) {
-    rc = lp_reduced_run(&ws, &sc, out ? &traj : NULL, &sum, &err);
+    rc = lp_run_model(kind, &ws, &sc, out ? &traj : NULL, &sum, &err);
     snprintf(sum.scenario, sizeof sum.scenario, "%s", desc);
     lp_summary_print(&sum, stdout);
   }
@@ -48,6 +47,10 @@ int lp_cmd_reduced(int argc, char **argv) {
   if (rc == LP_OK && json)
     rc = lp_summary_write_json(&sum, json, &err);
   lp_traj_free(&traj);
-  lp_reduced_workspace_free(&ws);
+  if (kind == LP_MODEL_REDUCED)
+    lp_reduced_workspace_free(&ws);
   return lp_cli_report(&err);
 }
+
+int lp_cmd_reduced(int argc, char **argv) { return run_one(argc, argv, LP_MODEL_REDUCED); }
+int lp_cmd_multibody(int argc, char **argv) { return run_one(argc, argv, LP_MODEL_MULTIBODY); }
