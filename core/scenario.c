@@ -14,6 +14,7 @@ static const char *const geometry_names[] = {"paper", "drape", NULL};
 static const char *const friction_names[] = {"fixed", "slip", NULL};
 static const char *const solver_names[] = {"quick", "step", NULL};
 static const char *const mb_friction_names[] = {"lagged", "approx1", NULL};
+static const char *const mb_contact_names[] = {"surface", "axis", "joint", NULL};
 
 #define OFF(field) offsetof(lp_scenario, field)
 
@@ -80,12 +81,18 @@ static const lp_key_def keys[] = {
      "contact correcting velocity cap, m/s"},
     {"multibody", "surface_layer", LP_KEY_DOUBLE, OFF(multibody.surface_layer), NULL,
      "allowed contact penetration, m"},
+    {"multibody", "contact_margin", LP_KEY_DOUBLE, OFF(multibody.contact_margin), NULL,
+     "m: joint contacts are made (speculatively) within this gap of the rod"},
     {"multibody", "planar", LP_KEY_BOOL, OFF(multibody.planar), NULL,
      "keep the string in the x-y plane (wraps lie on each other)"},
-    {"multibody", "contact_on_axis", LP_KEY_BOOL, OFF(multibody.contact_on_axis), NULL,
-     "apply contact forces on the string's centreline"},
+    {"multibody", "contact_point", LP_KEY_ENUM, OFF(multibody.contact_point), mb_contact_names,
+     "surface (ODE's capsule contact) | axis (moved onto the segment axis) | joint (end caps)"},
     {"multibody", "spin_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.spin_inertia_scale), NULL,
      "factor on the segments' rotational inertia"},
+    {"multibody", "rotary_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.rotary_inertia_scale),
+     NULL, "factor on the segments' inertia about their centre (bending)"},
+    {"multibody", "rotary_inertia_near", LP_KEY_BOOL, OFF(multibody.rotary_inertia_near), NULL,
+     "segments near the rod keep their physical rotary inertia"},
     {"multibody", "max_stretch", LP_KEY_DOUBLE, OFF(multibody.max_stretch), NULL,
      "fail when the joint gaps exceed this fraction of the string length"},
     {"multibody", "heavy_fixed", LP_KEY_BOOL, OFF(multibody.heavy_fixed), NULL,
@@ -94,16 +101,24 @@ static const lp_key_def keys[] = {
      "collide the string with the rod"},
     {"multibody", "friction", LP_KEY_ENUM, OFF(multibody.friction), mb_friction_names,
      "lagged (bound mu x previous step's normal force) | approx1 (dContactApprox1)"},
+    {"multibody", "polygon_friction", LP_KEY_BOOL, OFF(multibody.polygon_friction), NULL,
+     "joint contacts: mu corrected so each corner passes e^{mu angle} (exact capstan)"},
     {"multibody", "static_speed", LP_KEY_DOUBLE, OFF(multibody.static_speed), NULL,
      "m/s: a contact slipping slower than this last step uses mu_static"},
     {"multibody", "warm_start", LP_KEY_BOOL, OFF(multibody.warm_start), NULL,
      "apply each joint's previous force before solving (QuickStep warm start)"},
+    {"multibody", "contact_warm", LP_KEY_DOUBLE, OFF(multibody.contact_warm), NULL,
+     "warm start: fraction of each contact's previous normal force applied before solving"},
     {"multibody", "sor_w", LP_KEY_DOUBLE, OFF(multibody.sor_w), NULL,
      "QuickStep successive over-relaxation factor"},
     {"multibody", "joint_stiffness", LP_KEY_DOUBLE, OFF(multibody.joint_stiffness), NULL,
      "N: string axial stiffness EA setting joint ERP/CFM (0: erp and cfm keys)"},
     {"multibody", "joint_damping", LP_KEY_DOUBLE, OFF(multibody.joint_damping), NULL,
      "N s: string axial damping, with joint_stiffness"},
+    {"multibody", "exact_steps", LP_KEY_INT, OFF(multibody.exact_steps), NULL,
+     "solver quick: the first this many steps use dWorldStep (seeding the warm start)"},
+    {"multibody", "exact_every", LP_KEY_INT, OFF(multibody.exact_every), NULL,
+     "solver quick: one dWorldStep every this many steps (0: never)"},
 };
 
 #define NKEYS (sizeof keys / sizeof keys[0])
@@ -175,18 +190,25 @@ static void defaults_common(lp_scenario *sc) {
   mb->contact_cfm = 1e-9;
   mb->max_correcting_vel = 0.01;
   mb->surface_layer = 1e-5;
+  mb->contact_margin = 1e-4;
   mb->planar = 1;
-  mb->contact_on_axis = 1;
+  mb->contact_point = LP_MB_CONTACT_JOINT;
   mb->spin_inertia_scale = 1.0;
+  mb->rotary_inertia_scale = 100.0;
+  mb->rotary_inertia_near = 0;
   mb->max_stretch = 0.05;
   mb->heavy_fixed = 0;
   mb->rod_contact = 1;
   mb->friction = LP_MB_FRICTION_LAGGED;
+  mb->polygon_friction = 1;
   mb->static_speed = 1e-3;
-  mb->warm_start = 1;
+  mb->warm_start = 0;
   mb->sor_w = 1.3;
+  mb->contact_warm = 1.0;
   mb->joint_stiffness = 0;
   mb->joint_damping = 0;
+  mb->exact_steps = 0;
+  mb->exact_every = 0;
 }
 
 void lp_scenario_default_script(lp_scenario *sc) {
@@ -508,18 +530,28 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
        "max_correcting_vel must be > 0 m/s (got %g)", mb->max_correcting_vel);
   RULE(mb->surface_layer >= 0, "multibody", "surface_layer", "surface_layer must be >= 0 m (got %g)",
        mb->surface_layer);
+  RULE(mb->contact_margin >= 0, "multibody", "contact_margin",
+       "contact_margin must be >= 0 m (got %g)", mb->contact_margin);
   RULE(mb->spin_inertia_scale > 0, "multibody", "spin_inertia_scale",
        "spin_inertia_scale must be > 0 (got %g)", mb->spin_inertia_scale);
+  RULE(mb->rotary_inertia_scale > 0, "multibody", "rotary_inertia_scale",
+       "rotary_inertia_scale must be > 0 (got %g)", mb->rotary_inertia_scale);
   RULE(mb->max_stretch > 0, "multibody", "max_stretch", "max_stretch must be > 0 (got %g)",
        mb->max_stretch);
   RULE(mb->static_speed >= 0, "multibody", "static_speed",
        "static_speed must be >= 0 m/s (got %g)", mb->static_speed);
+  RULE(mb->contact_warm >= 0 && mb->contact_warm <= 1, "multibody", "contact_warm",
+       "contact_warm must be in [0, 1] (got %g)", mb->contact_warm);
   RULE(mb->sor_w > 0 && mb->sor_w < 2, "multibody", "sor_w", "sor_w must be in (0, 2) (got %g)",
        mb->sor_w);
   RULE(mb->joint_stiffness >= 0, "multibody", "joint_stiffness",
        "joint_stiffness must be >= 0 N (got %g)", mb->joint_stiffness);
   RULE(mb->joint_damping >= 0, "multibody", "joint_damping",
        "joint_damping must be >= 0 N s (got %g)", mb->joint_damping);
+  RULE(mb->exact_steps >= 0, "multibody", "exact_steps", "exact_steps must be >= 0 (got %d)",
+       mb->exact_steps);
+  RULE(mb->exact_every >= 0, "multibody", "exact_every", "exact_every must be >= 0 (got %d)",
+       mb->exact_every);
 #undef RULE
   *out = *sc;
   return LP_OK;

@@ -44,6 +44,10 @@ typedef enum { LP_MB_QUICKSTEP, LP_MB_STEP } lp_mb_solver;
 /* How a contact's friction bound is set: mu times the previous step's normal
  * force of that contact (lagged), or ODE's dContactApprox1. */
 typedef enum { LP_MB_FRICTION_LAGGED, LP_MB_FRICTION_APPROX1 } lp_mb_friction;
+/* Where the rod touches the string: ODE's capsule contact point on the
+ * surface, that point moved onto the segment's axis, or the segments' joints
+ * (the capsules' end-cap centres, a polygon inscribed in the wrap). */
+typedef enum { LP_MB_CONTACT_SURFACE, LP_MB_CONTACT_AXIS, LP_MB_CONTACT_JOINT } lp_mb_contact_point;
 
 /* Multibody settings; see multibody_model/ for what each one does. */
 typedef struct lp_multibody_config {
@@ -55,18 +59,25 @@ typedef struct lp_multibody_config {
   double contact_erp, contact_cfm;
   double max_correcting_vel;  /* m/s, contact correcting velocity cap */
   double surface_layer;       /* m, allowed contact penetration */
+  double contact_margin;      /* m, joint contacts: speculative contact within this gap */
   int planar;                 /* 1: motion kept in the x-y plane */
-  int contact_on_axis;        /* 1: contact force applied on the string's centreline */
-  double spin_inertia_scale;  /* multiplies the segments' rotational inertia */
+  lp_mb_contact_point contact_point; /* where a rod contact acts on the string */
+  double spin_inertia_scale;  /* multiplies the segments' inertia about their own axis */
+  double rotary_inertia_scale; /* multiplies the segments' inertia about their centre (bending) */
+  int rotary_inertia_near;    /* 1: segments near the rod keep the physical rotary inertia */
   double max_stretch;         /* fail when joint gaps sum beyond this fraction of length */
   int heavy_fixed;            /* 1: the heavy bob is held (pendulum checks) */
   int rod_contact;            /* 0: no string-rod collision (energy checks) */
   lp_mb_friction friction;    /* friction bound: lagged normal force, or dContactApprox1 */
+  int polygon_friction;       /* 1: joint contacts' mu corrected for the polygon's corner angle */
   double static_speed;        /* m/s: slip below this in the previous step uses mu_static */
   int warm_start;             /* 1: previous step's joint forces applied before solving */
+  double contact_warm;        /* warm start: this fraction of the contacts' previous normal forces */
   double sor_w;               /* QuickStep over-relaxation */
   double joint_stiffness;     /* N, string EA for joint ERP/CFM (0: use erp and cfm) */
   double joint_damping;       /* N s, string axial damping with joint_stiffness */
+  int exact_steps;            /* quick: the first steps taken with dWorldStep (seeds the warm start) */
+  int exact_every;            /* quick: every this many steps one dWorldStep (0: never) */
 } lp_multibody_config;
 
 typedef struct lp_scenario {

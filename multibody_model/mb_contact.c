@@ -10,10 +10,28 @@
  * with mu_static where the contact stuck in the previous step: Coulomb's law
  * with a one-step lag in the normal force, honoured exactly by either solver.
  *
- * Where the force acts: ODE puts a capsule-capsule contact on the surface, off
- * the string's axis; the friction then spins the tiny segment about the rod's
- * axis and the string rolls instead of sliding (notes/multibody-probe.md).
- * contact_on_axis moves the application point onto the segment's axis. */
+ * Where the force acts (contact_point): ODE puts a capsule-capsule contact on
+ * the surface, off the string's axis; the friction then spins the tiny
+ * segment about the rod's axis and the string rolls instead of sliding
+ * (notes/multibody-probe.md). "axis" moves the point onto the segment's axis,
+ * which removes the rolling but leaves each wrapped chord free to pivot about
+ * its single midpoint contact (a velocity-level mechanism through which the
+ * wrap slumps into the rod). "joint" collides the capsules' end caps (sphere
+ * geoms at the joints) with the rod: every wrapped chord is held at both
+ * ends, the contact acts on the string's axis, and the wrap is the polygon
+ * inscribed in the circle the centreline follows.
+ *
+ * polygon_friction: a string turning by a finite angle d at one point contact
+ * passes the tension ratio (1 + mu tan(d/2)) / (1 - mu tan(d/2)) at slip,
+ * more than the continuous string's e^{mu d}; with mu replaced at each joint
+ * by tanh(mu d / 2) / tan(d / 2) the polygon's ratio is exactly e^{mu d}, so
+ * the wrap obeys the capstan law of the continuous string at any N.
+ *
+ * Joint contacts are speculative within contact_margin: a joint that close
+ * to the rod gets a contact that lets it close the gap in one step but not
+ * pass through, so a wrap does not lose its contacts (and, with them, its
+ * lagged friction bounds) to a drift of a micrometre, and an arriving joint
+ * is caught at the surface instead of inside the rod. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,26 +69,20 @@ static void friction_dir(const double axis[3], const double nrm[3], double out[3
   normalize3(out);
 }
 
-/* approx1: mu is a coefficient (dContactApprox1); else a force bound in N. */
-static int add_contact(mb_sim *s, const dContactGeom *cg, int seg, int other, dBodyID b2,
-                       double mu, int approx1, lp_error *err) {
+/* One contact joint between segment seg and the rod (b2 = 0) or another
+ * segment. p: the application point; axis: the string's direction there.
+ * approx1: mu is a coefficient (dContactApprox1); else a force bound in N. */
+static int add_contact(mb_sim *s, const dContactGeom *cg, const double p[3],
+                       const double axis[3], int seg, int other, dBodyID b2, double mu,
+                       int approx1, lp_error *err) {
   if (s->ncontacts >= s->contact_cap)
     return lp_fail(err, LP_SIM_FAILED, "more than %d contacts", s->contact_cap);
   const lp_multibody_config *c = &s->cfg;
   mb_contact *mc = &s->contacts[s->ncontacts];
-  double a[3], b[3], axis[3];
-  segment_ends(s, seg, a, b);
-  for (int i = 0; i < 3; i++)
-    axis[i] = b[i] - a[i];
-  normalize3(axis);
-  double p[3] = {cg->pos[0], cg->pos[1], cg->pos[2]};
-  if (c->contact_on_axis)
-    lp_mb_closest_on_segment(a, b, p, mc->pos);
-  else
-    for (int i = 0; i < 3; i++)
-      mc->pos[i] = p[i];
-  for (int i = 0; i < 3; i++)
+  for (int i = 0; i < 3; i++) {
+    mc->pos[i] = p[i];
     mc->normal[i] = cg->normal[i];
+  }
   if (c->planar) { /* keep the contact frame in the plane */
     mc->normal[2] = 0;
     normalize3(mc->normal);
@@ -94,6 +106,19 @@ static int add_contact(mb_sim *s, const dContactGeom *cg, int seg, int other, dB
   if (approx1)
     ct.surface.mode |= dContactApprox1;
   ct.surface.mu = mu;
+  /* A contact shallower than the surface layer may close in at the ERP rate
+   * (ODE only pushes deeper ones out): the first-order step lets a string
+   * sliding round the rod drift outwards by (omega dt)^2 per step, and
+   * without this the wrap creeps off the rod until its contacts are lost. */
+  double layer = c->surface_layer, depth = cg->depth;
+  if (depth < layer) {
+    ct.surface.mode |= dContactMotionN;
+    ct.surface.motionN = c->contact_erp / c->dt * (depth < 0 ? -layer : depth - layer);
+    /* A speculative contact (a gap, depth < 0) may close the whole gap in
+     * one step, but not pass through the rod. */
+    if (depth < 0)
+      ct.surface.motionN += depth / c->dt;
+  }
   /* Planar: one friction direction (along the string); the second, along the
    * rod, has nothing to resist. mu2 = 0 drops its row. */
   ct.surface.mode |= dContactMu2;
@@ -101,8 +126,17 @@ static int add_contact(mb_sim *s, const dContactGeom *cg, int seg, int other, dB
   mc->joint = dJointCreateContact(s->world, s->contact_group, &ct);
   dJointAttach(mc->joint, s->seg[seg], b2);
   memset(&mc->fb, 0, sizeof mc->fb);
+  mc->preload = 0;
   s->ncontacts++;
   return LP_OK;
+}
+
+/* Segment i's axis direction. */
+static void seg_axis(const mb_sim *s, int i, double out[3]) {
+  const dReal *R = dBodyGetRotation(s->seg[i]);
+  out[0] = R[0];
+  out[1] = R[4];
+  out[2] = R[8];
 }
 
 typedef struct self_ctx {
@@ -121,10 +155,15 @@ static void self_near(void *data, dGeomID g1, dGeomID g2) {
   dContactGeom cg[MAX_GEOM_CONTACTS];
   int nc = dCollide(g1, g2, MAX_GEOM_CONTACTS, cg, sizeof cg[0]);
   mb_sim *s = x->s;
+  double a[3], b[3], axis[3], p[3];
+  segment_ends(s, i, a, b);
+  seg_axis(s, i, axis);
   for (int k = 0; k < nc; k++) {
     /* String on string: the kinetic coefficient as a plain Coulomb
      * coefficient (no lagged history is kept for segment pairs). */
-    if (add_contact(s, &cg[k], i, j, s->seg[j], s->sc->mu, 1, x->err) != LP_OK)
+    double q[3] = {cg[k].pos[0], cg[k].pos[1], cg[k].pos[2]};
+    lp_mb_closest_on_segment(a, b, q, p);
+    if (add_contact(s, &cg[k], p, axis, i, j, s->seg[j], s->sc->mu, 1, x->err) != LP_OK)
       x->failed = 1;
   }
 }
@@ -139,27 +178,70 @@ int mb_collide(mb_sim *s, lp_error *err) {
   for (int i = 0; i < n; i++)
     s->contact_count[i] = 0;
   if (c->rod_contact) {
-    const double reach = s->geo.r_rod + s->geo.r_string + 0.5 * s->geo.seg_len + 1e-4;
+    const int at_joint = c->contact_point == LP_MB_CONTACT_JOINT;
+    const double reach =
+        s->geo.r_rod + s->geo.r_string + 0.5 * s->geo.seg_len + c->contact_margin + 1e-4;
     for (int i = 0; i < n; i++) {
-      const dReal *p = dBodyGetPosition(s->seg[i]);
-      if (p[0] * p[0] + p[1] * p[1] > reach * reach)
+      const dReal *pc = dBodyGetPosition(s->seg[i]);
+      if (pc[0] * pc[0] + pc[1] * pc[1] > reach * reach)
         continue;
       dContactGeom cg[MAX_GEOM_CONTACTS];
-      int nc = dCollide(s->seg_geom[i], s->rod, MAX_GEOM_CONTACTS, cg, sizeof cg[0]);
+      dGeomID gi = at_joint ? s->cap_geom[i] : s->seg_geom[i];
+      int nc = dCollide(gi, s->rod, MAX_GEOM_CONTACTS, cg, sizeof cg[0]);
+      if (nc <= 0)
+        continue;
+      if (at_joint) /* the cap spheres are inflated by the speculative margin */
+        for (int k = 0; k < nc; k++)
+          cg[k].depth -= c->contact_margin;
+      double a[3], b[3], axis[3];
+      segment_ends(s, i, a, b);
+      seg_axis(s, i, axis);
+      double mu_k = sc->mu, mu_s = sc->mu_static;
+      if (at_joint && i + 1 < n) { /* the string's direction at the joint */
+        double next[3];
+        seg_axis(s, i + 1, next);
+        if (c->polygon_friction) {
+          double dot = axis[0] * next[0] + axis[1] * next[1] + axis[2] * next[2];
+          double cr[3] = {axis[1] * next[2] - axis[2] * next[1],
+                          axis[2] * next[0] - axis[0] * next[2],
+                          axis[0] * next[1] - axis[1] * next[0]};
+          double turn = atan2(sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]), dot);
+          mu_k = lp_mb_polygon_mu(sc->mu, turn);
+          mu_s = lp_mb_polygon_mu(sc->mu_static, turn);
+        }
+        for (int d = 0; d < 3; d++)
+          axis[d] += next[d];
+        normalize3(axis);
+      }
       for (int k = 0; k < nc; k++) {
         double cap;
         if (c->friction == LP_MB_FRICTION_APPROX1)
-          cap = s->slip_prev[i] < c->static_speed ? sc->mu_static : sc->mu;
+          cap = s->slip_prev[i] < c->static_speed ? mu_s : mu_k;
         else
-          cap = lp_mb_friction_cap(s->normal_prev[i], s->slip_prev[i], sc->mu, sc->mu_static,
+          cap = lp_mb_friction_cap(s->normal_prev[i], s->slip_prev[i], mu_k, mu_s,
                                    c->static_speed) /
                 nc;
-        if (add_contact(s, &cg[k], i, -1, 0, cap, c->friction == LP_MB_FRICTION_APPROX1, err) !=
-            LP_OK)
-          return err->code;
-        if (s->contact_count[i] == 0)
+        double p[3];
+        if (at_joint) { /* the end cap's centre: the joint, on the string's axis */
           for (int d = 0; d < 3; d++)
-            s->contact_point[3 * i + d] = s->contacts[s->ncontacts - 1].pos[d];
+            p[d] = b[d];
+        } else {
+          double q[3] = {cg[k].pos[0], cg[k].pos[1], cg[k].pos[2]};
+          if (c->contact_point == LP_MB_CONTACT_AXIS)
+            lp_mb_closest_on_segment(a, b, q, p);
+          else
+            for (int d = 0; d < 3; d++)
+              p[d] = q[d];
+        }
+        if (add_contact(s, &cg[k], p, axis, i, -1, 0, cap, c->friction == LP_MB_FRICTION_APPROX1,
+                        err) != LP_OK)
+          return err->code;
+        if (s->contact_count[i] == 0) { /* kept in the segment's frame */
+          dVector3 loc;
+          dBodyGetPosRelPoint(s->seg[i], p[0], p[1], p[2], loc);
+          for (int d = 0; d < 3; d++)
+            s->contact_point[3 * i + d] = loc[d];
+        }
         s->contact_count[i]++;
         if (cg[k].depth > s->max_depth)
           s->max_depth = cg[k].depth;
@@ -177,6 +259,25 @@ int mb_collide(mb_sim *s, lp_error *err) {
   return LP_OK;
 }
 
+/* Contact warm start: the previous step's normal force of each segment's rod
+ * contact, scaled by contact_warm, applied along this step's normal at the
+ * contact point; the contact row then adds only what is missing (its force
+ * cannot be negative, so the applied part must not exceed the true one). */
+void mb_contacts_warm_start(mb_sim *s) {
+  double a = s->cfg.contact_warm;
+  if (!(a > 0))
+    return;
+  for (int k = 0; k < s->ncontacts; k++) {
+    mb_contact *mc = &s->contacts[k];
+    if (mc->other >= 0)
+      continue;
+    double f = a * s->normal_prev[mc->seg] / s->contact_count[mc->seg];
+    mc->preload = f;
+    dBodyAddForceAtPos(s->seg[mc->seg], f * mc->normal[0], f * mc->normal[1], f * mc->normal[2],
+                       mc->pos[0], mc->pos[1], mc->pos[2]);
+  }
+}
+
 void mb_contacts_after_step(mb_sim *s, double dt) {
   const int n = s->n;
   for (int i = 0; i < n; i++) {
@@ -188,9 +289,10 @@ void mb_contacts_after_step(mb_sim *s, double dt) {
     if (mc->other >= 0)
       continue;
     const double *f = mc->fb.f1;
-    double fn = f[0] * mc->normal[0] + f[1] * mc->normal[1] + f[2] * mc->normal[2];
-    double ft[3] = {f[0] - fn * mc->normal[0], f[1] - fn * mc->normal[1],
-                    f[2] - fn * mc->normal[2]};
+    double fn = f[0] * mc->normal[0] + f[1] * mc->normal[1] + f[2] * mc->normal[2] + mc->preload;
+    double fr = fn - mc->preload; /* the solver's normal part */
+    double ft[3] = {f[0] - fr * mc->normal[0], f[1] - fr * mc->normal[1],
+                    f[2] - fr * mc->normal[2]};
     dVector3 v;
     dBodyGetPointVel(s->seg[mc->seg], mc->pos[0], mc->pos[1], mc->pos[2], v);
     double vn = v[0] * mc->normal[0] + v[1] * mc->normal[1] + v[2] * mc->normal[2];

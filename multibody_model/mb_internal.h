@@ -24,8 +24,10 @@ typedef struct lp_mb_geometry {
   double seg_mass;    /* kg */
   double r_string;    /* capsule radius */
   double r_rod;       /* rod radius */
+  int joint_contact;  /* contacts at the joints: the wrap is an inscribed polygon */
   double r_contact;   /* rod + string radius: the centreline radius of a wrap */
-  double r_joint;     /* radius of the joints of a wrapped chord (outside r_contact) */
+  double r_joint;     /* radius of the joints of a wrapped chord */
+  double chord_angle; /* turning of the string at each wrapped joint */
   double helix_pitch; /* z advance per turn of the release wrap (3D, > 1 turn) */
   double sigma0;      /* release wrap angle, pi + theta0 */
 } lp_mb_geometry;
@@ -39,12 +41,13 @@ int lp_mb_geometry_from(const lp_scenario *sc, lp_mb_geometry *g, lp_error *err)
 double lp_mb_string_mass(const lp_scenario *sc);
 
 /* Release drape: the n+1 joint points (x, y, z), pts[0] the heavy bob,
- * pts[n] the light bob: the light bob at free length L along
+ * pts[n] the light bob: the light bob near free length L along
  * d = (-sin theta0, -cos theta0) from the departure point, the string wrapped
- * over the top of the rod through sigma0 as chords of length s whose
- * midpoints lie on r_contact (no chord penetration), then hanging vertically
- * on the -x side. *heavy_length receives the length of the vertical part.
- * Returns 2 (err set) when the string is too short for the drape. */
+ * over the top of the rod through sigma0 as a polygon of chords of length s
+ * (touching r_contact at their midpoints, or at their joints in joint-contact
+ * mode), then hanging vertically on the -x side. *heavy_length receives the
+ * length of the vertical part from its tangent point. Returns 2 (err set)
+ * when the string is too short for the drape. */
 int lp_mb_release_points(const lp_scenario *sc, const lp_mb_geometry *g, double (*pts)[3],
                          double *heavy_length, lp_error *err);
 
@@ -65,6 +68,11 @@ double lp_mb_theta_rate(const double r[2], const double v[2]);
 double lp_mb_friction_cap(double normal_prev, double slip_prev, double mu, double mu_static,
                           double static_speed);
 
+/* Friction coefficient at a point contact where the string turns by `turn`
+ * (rad) that passes the continuous string's tension ratio e^{mu turn}:
+ * tanh(mu turn / 2) / tan(turn / 2); mu as turn -> 0. */
+double lp_mb_polygon_mu(double mu, double turn);
+
 /* Closest point to p on the segment from a to b (3D). */
 void lp_mb_closest_on_segment(const double a[3], const double b[3], const double p[3],
                               double out[3]);
@@ -79,6 +87,7 @@ typedef struct mb_contact {
   double normal[3]; /* from the rod (or the other segment) into the segment */
   double fdir[3];
   double depth;
+  double preload; /* normal force applied before the step (warm start) */
   dJointFeedback fb;
 } mb_contact;
 
@@ -91,6 +100,7 @@ typedef struct mb_sim {
   dBodyID heavy, light;
   dBodyID *seg;      /* n */
   dGeomID *seg_geom; /* n */
+  dGeomID *cap_geom; /* n, joint-contact mode: sphere at segment i's joint i+1 */
   dJointID *joint;   /* n + 1 ball joints */
   dJointFeedback *jfb;
   double (*joint_total)[12]; /* f1 t1 f2 t2 of each joint, last step (warm start) */
@@ -103,20 +113,26 @@ typedef struct mb_sim {
   double *normal_prev; /* normal force on the segment from the rod, last step */
   double *slip_prev;   /* slip speed at its rod contact, last step */
   int *contact_count;  /* rod contacts of the segment this step */
-  double *contact_point; /* 3 per segment: first rod contact's application point */
+  double *contact_point; /* 3 per segment: first rod contact's point, segment frame */
+  unsigned char *seg_big_inertia; /* 1: the segment has the scaled rotary inertia */
   /* per-step figures */
   double max_depth;     /* deepest rod contact this step */
   double friction_work; /* accumulated, J (<= 0) */
   long lcp_messages;
   double heavy_y0;
+  long step_index;
 } mb_sim;
 
 /* mb_chain.c */
 int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err);
 void mb_sim_destroy(mb_sim *s);
+/* Before each step: rotary inertia by distance from the rod. */
+void mb_update_inertia(mb_sim *s);
 
 /* mb_contact.c: collides and creates this step's contact joints. */
 int mb_collide(mb_sim *s, lp_error *err);
+/* Before the step: the contacts' warm start (contact_warm). */
+void mb_contacts_warm_start(mb_sim *s);
 /* After the step: lagged normals, slip speeds, friction work. */
 void mb_contacts_after_step(mb_sim *s, double dt);
 

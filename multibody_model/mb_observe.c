@@ -66,17 +66,33 @@ static void joint_point(const mb_sim *s, int k, double out[2]) {
   out[1] = a[1];
 }
 
-/* Turning of the polyline through pts (x, y), clockwise positive. */
-static double polyline_turn(const double (*pts)[2], int np) {
+/* Turning of the polyline through pts (x, y), clockwise positive; points
+ * closer than eps to the previous kept one are dropped first. */
+static double polyline_turn(double (*pts)[2], int np, double eps) {
+  int m = 0;
+  for (int i = 0; i < np; i++) {
+    if (m > 0 && hypot(pts[i][0] - pts[m - 1][0], pts[i][1] - pts[m - 1][1]) <= eps)
+      continue;
+    pts[m][0] = pts[i][0];
+    pts[m][1] = pts[i][1];
+    m++;
+  }
   double sum = 0;
-  for (int i = 1; i + 1 < np; i++) {
+  for (int i = 1; i + 1 < m; i++) {
     double a[2] = {pts[i][0] - pts[i - 1][0], pts[i][1] - pts[i - 1][1]};
     double b[2] = {pts[i + 1][0] - pts[i][0], pts[i + 1][1] - pts[i][1]};
-    if ((a[0] == 0 && a[1] == 0) || (b[0] == 0 && b[1] == 0))
-      continue;
     sum += lp_mb_turn(a, b);
   }
   return sum;
+}
+
+/* Segment i's contact point now (it was recorded in the segment's frame). */
+static void contact_point_now(const mb_sim *s, int i, double out[3]) {
+  const double *l = &s->contact_point[3 * i];
+  dVector3 w;
+  dBodyGetRelPointPos(s->seg[i], l[0], l[1], l[2], w);
+  for (int d = 0; d < 3; d++)
+    out[d] = w[d];
 }
 
 void mb_observe(const mb_sim *s, double theta_near, mb_obs *o) {
@@ -101,7 +117,9 @@ void mb_observe(const mb_sim *s, double theta_near, mb_obs *o) {
   o->contacts = count;
   o->max_depth = s->max_depth;
   if (last >= 0) {
-    const double *pc = &s->contact_point[3 * last];
+    double pc[3], pf[3];
+    contact_point_now(s, last, pc);
+    contact_point_now(s, first, pf);
     double r[2] = {lp[0] - pc[0], lp[1] - pc[1]};
     double v[2] = {lv[0], lv[1]};
     o->theta = lp_mb_theta_of(r, theta_near);
@@ -127,8 +145,8 @@ void mb_observe(const mb_sim *s, double theta_near, mb_obs *o) {
       poly[np][0] = hp[0];
       poly[np][1] = hp[1];
       np++;
-      poly[np][0] = s->contact_point[3 * first];
-      poly[np][1] = s->contact_point[3 * first + 1];
+      poly[np][0] = pf[0];
+      poly[np][1] = pf[1];
       np++;
       for (int k = first + 1; k <= last; k++)
         joint_point(s, k, poly[np++]);
@@ -138,7 +156,7 @@ void mb_observe(const mb_sim *s, double theta_near, mb_obs *o) {
       poly[np][0] = lp[0];
       poly[np][1] = lp[1];
       np++;
-      o->wrap = polyline_turn((const double(*)[2])poly, np);
+      o->wrap = polyline_turn(poly, np, 1e-3 * s->geo.seg_len);
     } else {
       o->wrap = NAN;
     }

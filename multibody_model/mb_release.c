@@ -25,10 +25,22 @@ int lp_mb_geometry_from(const lp_scenario *sc, lp_mb_geometry *g, lp_error *err)
                    "[release] theta0: %g rad < -pi puts the light bob past the heavy side; the "
                    "drape has no wrap",
                    sc->theta0);
-  /* Wrapped chords touch the rod at their midpoints, sunk by half the surface
-   * layer so that the release contacts are resting ones. */
-  g->r_contact = g->r_rod + g->r_string - 0.5 * mb->surface_layer;
-  g->r_joint = sqrt(g->r_contact * g->r_contact + 0.25 * g->seg_len * g->seg_len);
+  /* The wrapped string touches the rod sunk by the surface layer, where its
+   * contacts rest (neither pushed out nor drawn in). */
+  g->r_contact = g->r_rod + g->r_string - mb->surface_layer;
+  g->joint_contact = mb->contact_point == LP_MB_CONTACT_JOINT;
+  if (g->joint_contact) {
+    if (g->seg_len >= 2 * g->r_contact)
+      return lp_fail(err, LP_BAD_INPUT,
+                     "[multibody] segments: %d segments of %.3g m cannot wrap a rod of radius "
+                     "%.3g m (a chord longer than the wrap's diameter)",
+                     g->n, g->seg_len, g->r_rod);
+    g->r_joint = g->r_contact;
+    g->chord_angle = 2 * asin(0.5 * g->seg_len / g->r_contact);
+  } else {
+    g->r_joint = sqrt(g->r_contact * g->r_contact + 0.25 * g->seg_len * g->seg_len);
+    g->chord_angle = 2 * atan2(0.5 * g->seg_len, g->r_contact);
+  }
   g->helix_pitch = (!mb->planar && g->sigma0 > 2 * M_PI) ? 2.2 * g->r_string : 0.0;
   if (g->seg_len <= 2 * g->r_string)
     return lp_fail(err, LP_BAD_INPUT,
@@ -38,92 +50,79 @@ int lp_mb_geometry_from(const lp_scenario *sc, lp_mb_geometry *g, lp_error *err)
   return LP_OK;
 }
 
-/* The drape as a path from the light bob (u = 0): the free string, the arc at
- * the joint radius, then the vertical heavy side. */
-typedef struct drape_path {
-  double L, rj, sigma0, phi_e, pitch;
-  double bob[3], d[2];
-} drape_path;
-
-static void path_point(const drape_path *p, double u, double out[3]) {
-  double arc = p->rj * p->sigma0;
-  double z_dep = p->pitch * p->sigma0 / (2 * M_PI);
-  if (u <= p->L) {
-    out[0] = p->bob[0] - u * p->d[0];
-    out[1] = p->bob[1] - u * p->d[1];
-    out[2] = z_dep;
-  } else if (u <= p->L + arc) {
-    double phi = p->phi_e + (u - p->L) / p->rj;
-    out[0] = p->rj * cos(phi);
-    out[1] = p->rj * sin(phi);
-    out[2] = p->pitch * (M_PI - phi) / (2 * M_PI);
-  } else {
-    out[0] = -p->rj;
-    out[1] = -(u - p->L - arc);
-    out[2] = 0;
-  }
-}
-
-static double dist3(const double a[3], const double b[3]) {
-  double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return sqrt(dx * dx + dy * dy + dz * dz);
-}
-
+/* The drape is a polygon round the circle r_contact (the string's centreline
+ * touching the rod), turning the string by D at each wrapped joint, with the
+ * heavy side the vertical tangent at x = -r_contact.
+ * Midpoint contacts (surface, axis): the polygon circumscribes the circle,
+ * each chord tangent at its midpoint, its joints on r_joint outside; the
+ * heavy side's top joint is half a chord above its tangent point; at the
+ * K-th corner the free light side leaves in the direction d, turned by
+ * sigma0 - (K-1) D in (0, D], so it lies outside the circle too: no chord
+ * penetrates the rod and every wrapped chord touches it.
+ * Joint contacts: the polygon is inscribed, its joints on the circle (the
+ * chords between dip inside, but only joints collide); the heavy side's top
+ * joint is its tangent point, and the light side leaves from the joint
+ * nearest the departure angle.
+ * The free side holds a whole number of segments, the one that puts the
+ * light bob nearest to free length L from the tangent point of its line; the
+ * heavy side gets the rest of the string. */
 int lp_mb_release_points(const lp_scenario *sc, const lp_mb_geometry *g, double (*pts)[3],
                          double *heavy_length, lp_error *err) {
-  drape_path p;
-  p.L = sc->free_length;
-  p.rj = g->r_joint;
-  p.sigma0 = g->sigma0;
-  p.phi_e = M_PI - g->sigma0;
-  p.pitch = g->helix_pitch;
-  p.d[0] = -sin(sc->theta0);
-  p.d[1] = -cos(sc->theta0);
-  double dep[2] = {p.rj * cos(p.phi_e), p.rj * sin(p.phi_e)};
-  p.bob[0] = dep[0] + p.L * p.d[0];
-  p.bob[1] = dep[1] + p.L * p.d[1];
-  p.bob[2] = p.pitch * p.sigma0 / (2 * M_PI);
-
   const int n = g->n;
-  const double s = g->seg_len;
-  double u = 0;
-  path_point(&p, 0, pts[n]);
-  for (int i = 1; i <= n; i++) {
-    const double *from = pts[n - i + 1];
-    /* The chord to the next joint: |P(u') - P(u)| = s, u' in (u + s, ...]. */
-    double lo = u + s, hi = u + 2 * s, q[3];
-    path_point(&p, hi, q);
-    for (int k = 0; k < 60 && dist3(q, from) < s; k++) {
-      lo = hi;
-      hi = u + (hi - u) * 2;
-      path_point(&p, hi, q);
-    }
-    path_point(&p, lo, q);
-    if (dist3(q, from) < s) {
-      for (int k = 0; k < 200; k++) {
-        double mid = 0.5 * (lo + hi);
-        path_point(&p, mid, q);
-        if (dist3(q, from) < s)
-          lo = mid;
-        else
-          hi = mid;
-      }
-      u = 0.5 * (lo + hi);
-    } else {
-      u = lo;
-    }
-    path_point(&p, u, pts[n - i]);
+  const double s = g->seg_len, rc = g->r_contact, rj = g->r_joint, D = g->chord_angle;
+  const double d[2] = {-sin(sc->theta0), -cos(sc->theta0)};
+  /* Corner k (k >= 1) lies at angle pi - (k - off) D: off = 1/2 for the
+   * circumscribed polygon (corner 1 is the heavy line's top), 0 for the
+   * inscribed one (corner 0 is). */
+  const double off = g->joint_contact ? 0.0 : 0.5;
+  int K;
+  if (g->joint_contact) {
+    K = (int)lround(g->sigma0 / D);
+  } else {
+    K = (int)floor(g->sigma0 / D) + 1;
+    if (K > 1 && g->sigma0 - (K - 1) * D <= 1e-12)
+      K--; /* a wrap of exactly (K-1) chords: the free side is the next tangent */
   }
-  double start_heavy = p.L + p.rj * p.sigma0;
-  double h = u - start_heavy;
+  double ck[3];
+  double ang = M_PI - (K - off) * D;
+  ck[0] = rj * cos(ang);
+  ck[1] = rj * sin(ang);
+  ck[2] = g->helix_pitch * ((K - off) * D) / (2 * M_PI);
+  double along = ck[0] * d[0] + ck[1] * d[1]; /* C_K . d */
+  int nf = (int)lround((sc->free_length + along) / s);
+  if (nf < 1)
+    nf = 1;
+  int kmin = g->joint_contact ? 0 : 1;  /* the heavy line's top corner */
+  int nh = n + 1 - nf - 1 - (K - kmin); /* heavy-line joints below that corner */
+  double h = g->joint_contact ? nh * s : (nh + 0.5) * s;
   if (heavy_length)
     *heavy_length = h;
-  if (h < s)
+  if (nh < 1)
     return lp_fail(err, LP_BAD_INPUT,
                    "[string] length: %.6g m of string in %d segments does not reach past the "
-                   "drape (free length %.6g m plus a wrap of %.6g rad leaves %.3g m for the heavy "
-                   "side, less than one segment)",
-                   sc->string_length, n, sc->free_length, g->sigma0, h);
+                   "drape (free length %.6g m plus a wrap of %.6g rad leaves less than one "
+                   "segment for the heavy side)",
+                   sc->string_length, n, sc->free_length, g->sigma0);
+  int j = n; /* from the light bob down the chain */
+  for (int i = nf; i >= 0; i--, j--) {
+    pts[j][0] = ck[0] + i * s * d[0];
+    pts[j][1] = ck[1] + i * s * d[1];
+    pts[j][2] = ck[2];
+  }
+  for (int k = K - 1; k >= kmin; k--, j--) {
+    double a = M_PI - (k - off) * D;
+    pts[j][0] = rj * cos(a);
+    pts[j][1] = rj * sin(a);
+    pts[j][2] = g->helix_pitch * ((k - off) * D) / (2 * M_PI);
+  }
+  double top = g->joint_contact ? 0.0 : 0.5 * s;
+  for (int i = 1; i <= nh; i++, j--) {
+    pts[j][0] = -rc;
+    pts[j][1] = top - i * s;
+    pts[j][2] = 0;
+  }
+  if (j != -1)
+    return lp_fail(err, LP_SIM_FAILED, "multibody release: %d joints left unplaced", j + 1);
   return LP_OK;
 }
 
@@ -165,4 +164,11 @@ void lp_mb_closest_on_segment(const double a[3], const double b[3], const double
     t = 1;
   for (int i = 0; i < 3; i++)
     out[i] = a[i] + t * ab[i];
+}
+
+double lp_mb_polygon_mu(double mu, double turn) {
+  double h = 0.5 * fabs(turn);
+  if (h < 1e-6)
+    return mu;
+  return tanh(mu * h) / tan(h);
 }

@@ -7,21 +7,23 @@
 
 /* Warm start for QuickStep (ODE 0.16 is built without WARM_STARTING): each
  * ball joint's force of the previous step is applied to its two bodies as an
- * external force, so the iterations solve only for this step's change of the
- * string tension. The joint constraint itself is unchanged; the joint's total
- * force is the applied part plus what the solver returns in dJointFeedback. */
+ * external force at the joint's current anchor points, so the iterations
+ * solve only for this step's change of the string tension. The joint
+ * constraint itself is unchanged; the joint's total force is the applied part
+ * plus what the solver returns in dJointFeedback. (Applying the previous
+ * step's feedback torques instead would keep the previous lever arms, a
+ * spurious torque that spins the light segments.) */
 static void apply_warm_start(mb_sim *s) {
   for (int k = 0; k <= s->n; k++) {
     const double *f = s->joint_total[k];
     dBodyID b1 = dJointGetBody(s->joint[k], 0), b2 = dJointGetBody(s->joint[k], 1);
-    if (b1 && !dBodyIsKinematic(b1)) {
-      dBodyAddForce(b1, f[0], f[1], f[2]);
-      dBodyAddTorque(b1, f[3], f[4], f[5]);
-    }
-    if (b2 && !dBodyIsKinematic(b2)) {
-      dBodyAddForce(b2, f[6], f[7], f[8]);
-      dBodyAddTorque(b2, f[9], f[10], f[11]);
-    }
+    dVector3 a1, a2;
+    dJointGetBallAnchor(s->joint[k], a1);
+    dJointGetBallAnchor2(s->joint[k], a2);
+    if (b1 && !dBodyIsKinematic(b1))
+      dBodyAddForceAtPos(b1, f[0], f[1], f[2], a1[0], a1[1], a1[2]);
+    if (b2 && !dBodyIsKinematic(b2))
+      dBodyAddForceAtPos(b2, f[6], f[7], f[8], a2[0], a2[1], a2[2]);
   }
 }
 
@@ -57,6 +59,7 @@ static void project_planar(dBodyID b) {
 
 int mb_step(mb_sim *s, double t, lp_error *err) {
   const lp_multibody_config *c = &s->cfg;
+  mb_update_inertia(s);
   if (mb_collide(s, err) != LP_OK) {
     char why[sizeof err->msg];
     memcpy(why, err->msg, sizeof why);
@@ -68,10 +71,14 @@ int mb_step(mb_sim *s, double t, lp_error *err) {
                    "multibody model failed at t = %.9g s: a segment penetrates the rod by %.3g "
                    "m, beyond the string radius %.3g m (the chain blew up)",
                    t, s->max_depth, s->geo.r_string);
-  if (c->warm_start)
+  if (c->warm_start) {
     apply_warm_start(s);
-  int ok = c->solver == LP_MB_STEP ? dWorldStep(s->world, c->dt)
-                                   : dWorldQuickStep(s->world, c->dt);
+    mb_contacts_warm_start(s);
+  }
+  int exact = c->solver == LP_MB_STEP || s->step_index < c->exact_steps ||
+              (c->exact_every > 0 && s->step_index % c->exact_every == 0);
+  int ok = exact ? dWorldStep(s->world, c->dt) : dWorldQuickStep(s->world, c->dt);
+  s->step_index++;
   if (!ok)
     return lp_fail(err, LP_SIM_FAILED,
                    "multibody model failed at t = %.9g s: the ODE step could not allocate its "
