@@ -17,9 +17,10 @@ enum {
   ROOT_WRAP_ZERO,    /* drape geometry: the string leaves the rod */
   ROOT_MIN_LENGTH,   /* dl/dt = 0 from below: a minimum of l */
   ROOT_MAX_WRAP,     /* theta_dot = 0 from above: a maximum of sigma */
+  ROOT_SLACK,        /* the light side's tension falls through zero: the string goes slack */
   NROOTS
 };
-static const int root_directions[NROOTS] = {0, +1, +1, -1, -1, +1, -1};
+static const int root_directions[NROOTS] = {0, +1, +1, -1, -1, +1, -1, -1};
 
 typedef struct run_context {
   lp_reduced_params p;
@@ -66,6 +67,9 @@ static int roots(double t, const double *y, double *g, void *user) {
   g[ROOT_WRAP_ZERO] = p->sw.wrap_geometry == LP_GEOMETRY_DRAPE ? lp_wrap_angle(y[LP_THETA]) : 1.0;
   g[ROOT_MIN_LENGTH] = lp_free_length_rate(p, y[LP_THETA_DOT], y_dot);
   g[ROOT_MAX_WRAP] = y[LP_THETA_DOT];
+  double tension_light;
+  lp_heavy_accel(p, p->heavy_fixed ? LP_HEAVY_STUCK : c->mode, y, &tension_light, NULL);
+  g[ROOT_SLACK] = tension_light;
   return 0;
 }
 
@@ -87,6 +91,7 @@ typedef struct tracker {
   int stopped_once;
   double rise_after_arrest;
   int mode_switches;
+  double slack_time; /* first time the light side went slack; NaN if never */
 } tracker;
 
 static void track_sample(tracker *tk, const run_context *c, double t, const double *s) {
@@ -175,7 +180,7 @@ int lp_reduced_run(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *tra
   else
     c.mode = lp_mode_from_rest(p, s);
 
-  tracker tk = {sum, sc->y0, INFINITY, 0, 0, 0};
+  tracker tk = {sum, sc->y0, INFINITY, 0, 0, 0, NAN};
   long steps_total = 0, rhs_total = 0;
   double t = 0;
   int finished = 0;
@@ -241,6 +246,8 @@ int lp_reduced_run(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *tra
 
     if (status == LP_ADVANCE_ROOT) {
       track_sample(&tk, &c, t, s);
+      if (found[ROOT_SLACK] && isnan(tk.slack_time))
+        tk.slack_time = t;
       if (found[ROOT_WOUND]) {
         sum->wound = 1;
         sum->wound_time = t;
@@ -329,6 +336,8 @@ done:
   lp_summary_add(sum, "mode_switches", tk.mode_switches, "");
   if (tk.stopped_once)
     lp_summary_add(sum, "rise_after_arrest", tk.rise_after_arrest, "m");
+  if (!isnan(tk.slack_time))
+    lp_summary_add(sum, "slack_from", tk.slack_time, "s"); /* T_light < 0: not taut */
   if (fail != LP_OK) {
     snprintf(sum->status, sizeof sum->status, "failed");
     snprintf(sum->status_detail, sizeof sum->status_detail, "%s", err->msg);
