@@ -252,6 +252,78 @@ static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
   return LP_OK;
 }
 
+/* Multibody cost per step against N, and the default looping run whole. */
+static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
+  static const int sizes[] = {50, 100, 200, 400};
+  int nsizes = quick ? 2 : 4;
+  char mach[512], path[4200];
+  machine(mach, sizeof mach);
+  if (lp_make_dirs(out_dir, err) != LP_OK)
+    return err->code;
+  lp_scenario base;
+  lp_scenario_default_experiment(&base);
+  lp_reduced_resolve(&base.reduced);
+  double sim = quick ? 0.005 : 0.02;
+  struct {
+    int n, ok;
+    double wall, per_step, per_segment_step, realtime;
+    long steps;
+    char note[200];
+  } r[4];
+  for (int k = 0; k < nsizes; k++) {
+    lp_scenario sc = base;
+    sc.multibody.segments = sizes[k];
+    sc.t_end = sim;
+    lp_run_summary sum;
+    lp_error e;
+    lp_error_clear(&e);
+    double t0 = now();
+    int rc = lp_multibody_run(&sc, NULL, &sum, &e);
+    r[k].wall = now() - t0;
+    r[k].n = sizes[k];
+    r[k].ok = rc == LP_OK;
+    r[k].steps = sum.steps;
+    r[k].per_step = sum.steps ? r[k].wall / (double)sum.steps : NAN;
+    r[k].per_segment_step = r[k].per_step / sizes[k];
+    r[k].realtime = sum.t_stop / r[k].wall;
+    snprintf(r[k].note, sizeof r[k].note, "%.190s", rc ? e.msg : "");
+  }
+  lp_run_summary full;
+  lp_error e;
+  lp_error_clear(&e);
+  double t0 = now();
+  int full_rc = quick ? LP_OK : lp_multibody_run(&base, NULL, &full, &e);
+  double full_wall = now() - t0;
+  lp_atomic_file f;
+  if (lp_atomic_open(&f, lp_path_join(path, sizeof path, out_dir, "multibody.md"), err))
+    return err->code;
+  FILE *o = f.fp;
+  fprintf(o, "# Multibody speed\n\nRegenerate with `lp bench multibody` (Release build). Machine: "
+             "%s. One core. The experiment's scenario with the defaults (dt = %g s, solver %s), "
+             "%g s simulated per size.\n\n| N | steps | wall (s) | per step (ms) | per "
+             "segment-step (us) | real-time factor | note |\n|---|---|---|---|---|---|---|\n",
+          mach, base.multibody.dt, base.multibody.solver == LP_MB_STEP ? "dWorldStep" : "dWorldQuickStep",
+          sim);
+  for (int k = 0; k < nsizes; k++)
+    fprintf(o, "| %d | %ld | %.3f | %.4f | %.3f | %.4f | %s |\n", r[k].n, r[k].steps, r[k].wall,
+            1e3 * r[k].per_step, 1e6 * r[k].per_segment_step, r[k].realtime,
+            r[k].ok ? "" : r[k].note);
+  if (!quick) {
+    if (full_rc == LP_OK)
+      fprintf(o, "\nThe default looping run (N = %d, %g s simulated): %.1f s wall, %ld steps, "
+                 "drop %.4f m%s.\n",
+              base.multibody.segments, base.t_end, full_wall, full.steps,
+              full.arrested ? full.arrest_drop : full.final_drop,
+              full.arrested ? " at arrest" : " (not arrested)");
+    else
+      fprintf(o, "\nThe default looping run failed: %s\n", e.msg);
+  }
+  if (lp_atomic_commit(&f, err) != LP_OK)
+    return err->code;
+  print_file(path);
+  return LP_OK;
+}
+
 int lp_cmd_bench(int argc, char **argv) {
   lp_error err;
   lp_error_clear(&err);
@@ -274,6 +346,8 @@ int lp_cmd_bench(int argc, char **argv) {
     bench_reduced(out_dir, quick, &err);
   else if (strcmp(what, "sweep") == 0)
     bench_sweep(out_dir, quick, &err);
+  else if (strcmp(what, "multibody") == 0)
+    bench_multibody(out_dir, quick, &err);
   else
     lp_fail(&err, LP_BAD_INPUT, "lp bench: unknown benchmark '%s' (reduced, multibody, sweep)",
             what);
