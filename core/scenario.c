@@ -91,8 +91,6 @@ static const lp_key_def keys[] = {
      "factor on the segments' rotational inertia"},
     {"multibody", "rotary_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.rotary_inertia_scale),
      NULL, "factor on the segments' inertia about their centre (bending)"},
-    {"multibody", "rotary_inertia_near", LP_KEY_BOOL, OFF(multibody.rotary_inertia_near), NULL,
-     "segments near the rod keep their physical rotary inertia"},
     {"multibody", "max_stretch", LP_KEY_DOUBLE, OFF(multibody.max_stretch), NULL,
      "fail when the joint gaps exceed this fraction of the string length"},
     {"multibody", "heavy_fixed", LP_KEY_BOOL, OFF(multibody.heavy_fixed), NULL,
@@ -106,19 +104,13 @@ static const lp_key_def keys[] = {
     {"multibody", "static_speed", LP_KEY_DOUBLE, OFF(multibody.static_speed), NULL,
      "m/s: a contact slipping slower than this last step uses mu_static"},
     {"multibody", "warm_start", LP_KEY_BOOL, OFF(multibody.warm_start), NULL,
-     "apply each joint's previous force before solving (QuickStep warm start)"},
-    {"multibody", "contact_warm", LP_KEY_DOUBLE, OFF(multibody.contact_warm), NULL,
-     "warm start: fraction of each contact's previous normal force applied before solving"},
+     "apply each joint's and contact's previous force before solving (QuickStep)"},
     {"multibody", "sor_w", LP_KEY_DOUBLE, OFF(multibody.sor_w), NULL,
      "QuickStep successive over-relaxation factor"},
     {"multibody", "joint_stiffness", LP_KEY_DOUBLE, OFF(multibody.joint_stiffness), NULL,
      "N: string axial stiffness EA setting joint ERP/CFM (0: erp and cfm keys)"},
     {"multibody", "joint_damping", LP_KEY_DOUBLE, OFF(multibody.joint_damping), NULL,
      "N s: string axial damping, with joint_stiffness"},
-    {"multibody", "exact_steps", LP_KEY_INT, OFF(multibody.exact_steps), NULL,
-     "solver quick: the first this many steps use dWorldStep (seeding the warm start)"},
-    {"multibody", "exact_every", LP_KEY_INT, OFF(multibody.exact_every), NULL,
-     "solver quick: one dWorldStep every this many steps (0: never)"},
 };
 
 #define NKEYS (sizeof keys / sizeof keys[0])
@@ -180,8 +172,8 @@ static void defaults_common(lp_scenario *sc) {
   rc->wound_free_length = 1e-3;
   rc->max_steps = 500000;
   lp_multibody_config *mb = &sc->multibody;
-  mb->segments = 120;
-  mb->dt = 2e-5;
+  mb->segments = 200;
+  mb->dt = 4e-5;
   mb->solver = LP_MB_STEP;
   mb->iterations = 100;
   mb->erp = 0.2;
@@ -194,8 +186,7 @@ static void defaults_common(lp_scenario *sc) {
   mb->planar = 1;
   mb->contact_point = LP_MB_CONTACT_JOINT;
   mb->spin_inertia_scale = 1.0;
-  mb->rotary_inertia_scale = 100.0;
-  mb->rotary_inertia_near = 0;
+  mb->rotary_inertia_scale = 10.0;
   mb->max_stretch = 0.05;
   mb->heavy_fixed = 0;
   mb->rod_contact = 1;
@@ -204,11 +195,8 @@ static void defaults_common(lp_scenario *sc) {
   mb->static_speed = 1e-3;
   mb->warm_start = 0;
   mb->sor_w = 1.3;
-  mb->contact_warm = 1.0;
   mb->joint_stiffness = 0;
   mb->joint_damping = 0;
-  mb->exact_steps = 0;
-  mb->exact_every = 0;
 }
 
 void lp_scenario_default_script(lp_scenario *sc) {
@@ -540,18 +528,12 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
        mb->max_stretch);
   RULE(mb->static_speed >= 0, "multibody", "static_speed",
        "static_speed must be >= 0 m/s (got %g)", mb->static_speed);
-  RULE(mb->contact_warm >= 0 && mb->contact_warm <= 1, "multibody", "contact_warm",
-       "contact_warm must be in [0, 1] (got %g)", mb->contact_warm);
   RULE(mb->sor_w > 0 && mb->sor_w < 2, "multibody", "sor_w", "sor_w must be in (0, 2) (got %g)",
        mb->sor_w);
   RULE(mb->joint_stiffness >= 0, "multibody", "joint_stiffness",
        "joint_stiffness must be >= 0 N (got %g)", mb->joint_stiffness);
   RULE(mb->joint_damping >= 0, "multibody", "joint_damping",
        "joint_damping must be >= 0 N s (got %g)", mb->joint_damping);
-  RULE(mb->exact_steps >= 0, "multibody", "exact_steps", "exact_steps must be >= 0 (got %d)",
-       mb->exact_steps);
-  RULE(mb->exact_every >= 0, "multibody", "exact_every", "exact_every must be >= 0 (got %d)",
-       mb->exact_every);
 #undef RULE
   *out = *sc;
   return LP_OK;

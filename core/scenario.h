@@ -64,20 +64,16 @@ typedef struct lp_multibody_config {
   lp_mb_contact_point contact_point; /* where a rod contact acts on the string */
   double spin_inertia_scale;  /* multiplies the segments' inertia about their own axis */
   double rotary_inertia_scale; /* multiplies the segments' inertia about their centre (bending) */
-  int rotary_inertia_near;    /* 1: segments near the rod keep the physical rotary inertia */
   double max_stretch;         /* fail when joint gaps sum beyond this fraction of length */
   int heavy_fixed;            /* 1: the heavy bob is held (pendulum checks) */
   int rod_contact;            /* 0: no string-rod collision (energy checks) */
   lp_mb_friction friction;    /* friction bound: lagged normal force, or dContactApprox1 */
   int polygon_friction;       /* 1: joint contacts' mu corrected for the polygon's corner angle */
   double static_speed;        /* m/s: slip below this in the previous step uses mu_static */
-  int warm_start;             /* 1: previous step's joint forces applied before solving */
-  double contact_warm;        /* warm start: this fraction of the contacts' previous normal forces */
+  int warm_start;             /* 1: previous step's joint and contact forces applied first */
   double sor_w;               /* QuickStep over-relaxation */
   double joint_stiffness;     /* N, string EA for joint ERP/CFM (0: use erp and cfm) */
   double joint_damping;       /* N s, string axial damping with joint_stiffness */
-  int exact_steps;            /* quick: the first steps taken with dWorldStep (seeds the warm start) */
-  int exact_every;            /* quick: every this many steps one dWorldStep (0: never) */
 } lp_multibody_config;
 
 typedef struct lp_scenario {

@@ -60,12 +60,11 @@ int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err) {
   s->slip_prev = calloc((size_t)n, sizeof *s->slip_prev);
   s->contact_count = calloc((size_t)n, sizeof *s->contact_count);
   s->contact_point = calloc((size_t)n * 3, sizeof *s->contact_point);
-  s->seg_big_inertia = calloc((size_t)n, sizeof *s->seg_big_inertia);
   s->contact_cap = 4 * n + 16;
   s->contacts = calloc((size_t)s->contact_cap, sizeof *s->contacts);
   if (!pts || !s->seg || !s->seg_geom || !s->cap_geom || !s->joint || !s->jfb || !s->joint_total ||
       !s->normal_prev || !s->slip_prev || !s->contact_count || !s->contact_point ||
-      !s->contacts || !s->seg_big_inertia) {
+      !s->contacts) {
     free(pts);
     return lp_fail(err, LP_SIM_FAILED, "multibody model failed at t = 0 s: out of memory");
   }
@@ -107,12 +106,14 @@ int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err) {
      * depends on it (the string has no torsion). */
     m.I[0] *= c->spin_inertia_scale;
     /* Rotary inertia of a segment about its centre (bending): a chain
-     * artefact, O(s^2) per unit length; scaling it slows the chain's
-     * zig-zag mode, whose explicit geometric stiffness limits dt. */
+     * artefact, O(s^2) per unit length. ODE's step treats the geometry
+     * explicitly, so a taut chain's zig-zag mode is stable only for dt below
+     * about rg sqrt(2 lambda / T) / 2, rg the segments' radius of gyration;
+     * rotary_inertia_scale k raises rg to s sqrt(k / 12) (results/multibody/
+     * measures what it costs: the wrapped segments spin at v / r). */
     m.I[5] *= c->rotary_inertia_scale;
     m.I[10] *= c->rotary_inertia_scale;
     dBodySetMass(body, &m);
-    s->seg_big_inertia[i] = 1;
     dBodySetPosition(body, 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
     dMatrix3 R;
     rotation_x_to(e, R);
@@ -184,35 +185,6 @@ void mb_sim_destroy(mb_sim *s) {
   free(s->slip_prev);
   free(s->contact_count);
   free(s->contact_point);
-  free(s->seg_big_inertia);
   free(s->contacts);
   memset(s, 0, sizeof *s);
-}
-
-/* Segments near the rod carry the physical rotary inertia, the others the
- * scaled one (rotary_inertia_near): the scaled inertia stabilises the free
- * string's zig-zag mode, but a wrapped segment spins at v / r and, scaled,
- * would add its inertia to the string's and lose energy at every landing on
- * the rod. A switch keeps the segment's angular momentum. */
-void mb_update_inertia(mb_sim *s) {
-  const lp_multibody_config *c = &s->cfg;
-  if (!c->rotary_inertia_near || c->rotary_inertia_scale == 1.0)
-    return;
-  const double near = s->geo.r_rod + s->geo.r_string + 2.5 * s->geo.seg_len;
-  for (int i = 0; i < s->n; i++) {
-    const dReal *p = dBodyGetPosition(s->seg[i]);
-    int big = p[0] * p[0] + p[1] * p[1] > near * near;
-    if (big == s->seg_big_inertia[i])
-      continue;
-    dMass m;
-    dBodyGetMass(s->seg[i], &m);
-    double f = big ? c->rotary_inertia_scale : 1.0 / c->rotary_inertia_scale;
-    m.I[5] *= f;
-    m.I[10] *= f;
-    const dReal *w = dBodyGetAngularVel(s->seg[i]);
-    double wx = w[0], wy = w[1] / f, wz = w[2] / f;
-    dBodySetMass(s->seg[i], &m);
-    dBodySetAngularVel(s->seg[i], wx, wy, wz);
-    s->seg_big_inertia[i] = big;
-  }
 }

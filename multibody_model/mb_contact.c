@@ -260,13 +260,11 @@ int mb_collide(mb_sim *s, lp_error *err) {
 }
 
 /* Contact warm start: the previous step's normal force of each segment's rod
- * contact, scaled by contact_warm, applied along this step's normal at the
- * contact point; the contact row then adds only what is missing (its force
- * cannot be negative, so the applied part must not exceed the true one). */
+ * contact applied along this step's normal at the contact point; the contact
+ * row then adds only what is missing (its force cannot be negative, so the
+ * applied part must not exceed the true one). */
 void mb_contacts_warm_start(mb_sim *s) {
-  double a = s->cfg.contact_warm;
-  if (!(a > 0))
-    return;
+  const double a = 1.0;
   for (int k = 0; k < s->ncontacts; k++) {
     mb_contact *mc = &s->contacts[k];
     if (mc->other >= 0)

@@ -114,24 +114,20 @@ typedef struct mb_sim {
   double *slip_prev;   /* slip speed at its rod contact, last step */
   int *contact_count;  /* rod contacts of the segment this step */
   double *contact_point; /* 3 per segment: first rod contact's point, segment frame */
-  unsigned char *seg_big_inertia; /* 1: the segment has the scaled rotary inertia */
   /* per-step figures */
   double max_depth;     /* deepest rod contact this step */
   double friction_work; /* accumulated, J (<= 0) */
   long lcp_messages;
   double heavy_y0;
-  long step_index;
 } mb_sim;
 
 /* mb_chain.c */
 int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err);
 void mb_sim_destroy(mb_sim *s);
-/* Before each step: rotary inertia by distance from the rod. */
-void mb_update_inertia(mb_sim *s);
 
 /* mb_contact.c: collides and creates this step's contact joints. */
 int mb_collide(mb_sim *s, lp_error *err);
-/* Before the step: the contacts' warm start (contact_warm). */
+/* Before the step: the contacts' warm start (warm_start). */
 void mb_contacts_warm_start(mb_sim *s);
 /* After the step: lagged normals, slip speeds, friction work. */
 void mb_contacts_after_step(mb_sim *s, double dt);

@@ -89,7 +89,7 @@ int lp_mb_release_points(const lp_scenario *sc, const lp_mb_geometry *g, double 
   ck[1] = rj * sin(ang);
   ck[2] = g->helix_pitch * ((K - off) * D) / (2 * M_PI);
   double along = ck[0] * d[0] + ck[1] * d[1]; /* C_K . d */
-  int nf = (int)lround((sc->free_length + along) / s);
+  int nf = (int)lround((sc->free_length - along) / s); /* bob . d = along + nf s ~ L */
   if (nf < 1)
     nf = 1;
   int kmin = g->joint_contact ? 0 : 1;  /* the heavy line's top corner */

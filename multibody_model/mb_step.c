@@ -59,7 +59,6 @@ static void project_planar(dBodyID b) {
 
 int mb_step(mb_sim *s, double t, lp_error *err) {
   const lp_multibody_config *c = &s->cfg;
-  mb_update_inertia(s);
   if (mb_collide(s, err) != LP_OK) {
     char why[sizeof err->msg];
     memcpy(why, err->msg, sizeof why);
@@ -75,10 +74,8 @@ int mb_step(mb_sim *s, double t, lp_error *err) {
     apply_warm_start(s);
     mb_contacts_warm_start(s);
   }
-  int exact = c->solver == LP_MB_STEP || s->step_index < c->exact_steps ||
-              (c->exact_every > 0 && s->step_index % c->exact_every == 0);
-  int ok = exact ? dWorldStep(s->world, c->dt) : dWorldQuickStep(s->world, c->dt);
-  s->step_index++;
+  int ok = c->solver == LP_MB_STEP ? dWorldStep(s->world, c->dt)
+                                   : dWorldQuickStep(s->world, c->dt);
   if (!ok)
     return lp_fail(err, LP_SIM_FAILED,
                    "multibody model failed at t = %.9g s: the ODE step could not allocate its "

@@ -1,1 +1,80 @@
-# multibody tests are added here
+# Multibody model tests: physics against values from mechanics (mb_cases.c),
+# the release geometry, bad input and blow-ups through the CLI.
+add_library(lp_mbcases STATIC mb_cases.c)
+target_include_directories(lp_mbcases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lp_mbcases PUBLIC lp_multibody lp_core m)
+
+# The study driver (scripts/multibody_study.sh).
+add_executable(mb_study mb_study.c)
+target_link_libraries(mb_study PRIVATE lp_mbcases)
+
+add_executable(test_mb_case test_mb_case.c)
+target_link_libraries(test_mb_case PRIVATE lp_mbcases)
+
+add_executable(test_mb_release test_mb_release.c)
+target_link_libraries(test_mb_release PRIVATE lp_mbcases)
+
+# Pure geometry and formulas.
+add_test(NAME multibody.release_geometry COMMAND test_mb_release)
+
+# Physics against mechanics (mb_cases.c says where each expected value comes
+# from). Smaller N or larger dt than the defaults where the suite's time
+# budget needs it; results/multibody/ has the same cases at the defaults.
+function(mb_case name case)
+  add_test(NAME multibody.${name} COMMAND test_mb_case ${case} ${ARGN})
+endfunction()
+mb_case(atwood atwood)
+mb_case(capstan_pi capstan_pi multibody.segments=120)
+mb_case(capstan_3pi capstan_3pi multibody.segments=120)
+mb_case(hold_below_static hold)
+mb_case(slip_above_static slip)
+mb_case(pendulum_period pendulum)
+mb_case(energy_drift energy)
+# Convergence at an affordable size (the study has the full looping runs):
+# dt against dt/2 on the default scenario's first 0.04 s, N against 2N on the
+# capstan drape.
+mb_case(convergence_dt convergence_dt)
+mb_case(convergence_N convergence_N_drape)
+
+# Bad input: exit 2 naming file, line and key; nothing written.
+set(LP $<TARGET_FILE:lp>)
+set(CLI_CASE ${PROJECT_SOURCE_DIR}/tests/cli_case.sh)
+function(mb_bad_ini name pattern ini)
+  add_test(NAME multibody.input.${name}
+           COMMAND ${CLI_CASE} ${LP} 2 ${pattern} --ini ${ini} --absent t.csv --
+                   multibody --scenario s.ini --out t.csv)
+endfunction()
+mb_bad_ini(segments_below_2 "s.ini:3: \\[multibody\\] segments: segments must be >= 2"
+           "[multibody]\\ndt = 4e-5\\nsegments = 1")
+mb_bad_ini(dt_zero "s.ini:2: \\[multibody\\] dt: dt must be > 0" "[multibody]\\ndt = 0")
+mb_bad_ini(dt_negative "s.ini:2: \\[multibody\\] dt: dt must be > 0" "[multibody]\\ndt = -1e-4")
+mb_bad_ini(dt_above_output_dt "s.ini:4: \\[multibody\\] dt: dt 0.002 s is larger than output_dt"
+           "[run]\\noutput_dt = 0.001\\n[multibody]\\ndt = 0.002")
+mb_bad_ini(string_radius_zero "s.ini:2: \\[string\\] radius: string radius must be > 0"
+           "[string]\\nradius = 0")
+mb_bad_ini(iterations_zero "s.ini:3: \\[multibody\\] iterations: iterations must be >= 1"
+           "[multibody]\\nsolver = quick\\niterations = 0")
+mb_bad_ini(unknown_solver "s.ini:2: \\[multibody\\] solver: 'fast' is not one of: quick, step"
+           "[multibody]\\nsolver = fast")
+mb_bad_ini(segments_not_integer "s.ini:2: \\[multibody\\] segments: '1.5e2' is not an integer"
+           "[multibody]\\nsegments = 1.5e2")
+add_test(NAME multibody.input.set_segments
+         COMMAND ${CLI_CASE} ${LP} 2 "--set multibody.segments \\(argument 3\\): segments must be >= 2"
+                 --absent t.csv -- multibody --set multibody.segments=0 --out t.csv)
+add_test(NAME multibody.input.chain_cannot_wrap
+         COMMAND ${CLI_CASE} ${LP} 2 "\\[multibody\\] segments: 40 segments of 0.0168 m cannot wrap"
+                 --absent t.csv -- multibody --set multibody.segments=40 --out t.csv)
+
+# A blown-up chain: exit 3 naming the simulated time, nothing written. dt far
+# above the string's zig-zag stability limit (see results/multibody/).
+add_test(NAME multibody.sim.blowup_exit3
+         COMMAND ${CLI_CASE} ${LP} 3 "multibody model failed at t = 0\\.[0-9]+ s: .*blew up"
+                 --absent t.csv -- multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1
+                 --out t.csv)
+
+# The CLI writes DESIGN.md's columns, then the extras, and runs cheaply at small N.
+add_test(NAME multibody.cli_columns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_columns.sh ${LP})
+
+get_property(mb_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${mb_tests} PROPERTIES LABELS multibody)

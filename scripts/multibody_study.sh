@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# The multibody model's measured study: candidate configurations against the
+# analytic cases, segment length against the rod radius, the time step and
+# the rotary-inertia regularisation, convergence of the looping run, the
+# looping runs at the report's four mass ratios, and the cost per step.
+# Writes results/multibody/study_tables.md (and the raw rows beside it).
+#   scripts/multibody_study.sh [BUILD_DIR] [section...]
+# Sections: candidates seglen timestep converge looping cost defaults (all by
+# default). One simulation at a time (one core); the whole study takes about
+# an hour on one core.
+set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$here/build-mb}
+shift || true
+sections=${*:-candidates seglen timestep converge looping cost defaults}
+study=$build/tests/multibody/mb_study
+out=$here/results/multibody
+mkdir -p "$out"
+[ -x "$study" ] || { echo "no $study: build first (cmake --build $build -j1)" >&2; exit 2; }
+
+case_header() {
+  echo "| case | expected | measured | error | bound | result | N | dt (s) | wall (s) | steps |"
+  echo "|---|---|---|---|---|---|---|---|---|---|"
+}
+loop_header() {
+  echo "| M/m | status | arrest time (s) | arrest drop (m) | final drop (m) | final - arrest (m) | max wrap (rad) | min free length (m) | max drop (m) | steps | wall (s) |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+}
+# run_cases TITLE CASES... -- SETS...
+run_cases() {
+  local title=$1; shift
+  local cases=()
+  while [ "$1" != "--" ]; do cases+=("$1"); shift; done
+  shift
+  echo
+  echo "#### $title"
+  echo
+  echo "settings: \`${*:-(defaults)}\`"
+  echo
+  case_header
+  for c in "${cases[@]}"; do "$study" case "$c" "$@" 2>>"$out/study_errors.txt" || true; done
+}
+
+for section in $sections; do
+  file=$out/study_$section.md
+  echo "== $section -> $file" >&2
+  {
+    case $section in
+    candidates)
+      echo "### Candidate configurations on the analytic cases"
+      echo
+      echo "The drape geometry of the cases (0.3 m string, 3 mm rod, 90 segments of 3.3 mm);"
+      echo "each table changes one thing from the probe's chain towards the default."
+      C="atwood capstan_pi capstan_3pi"
+      run_cases "A. probe's chain: ODE's contact point on the capsule surface, dContactApprox1, physical inertia" $C -- \
+        multibody.contact_point=surface multibody.friction=approx1 multibody.polygon_friction=false multibody.rotary_inertia_scale=1
+      run_cases "B. contact point moved onto the segment axis (the probe's lead), dContactApprox1" $C -- \
+        multibody.contact_point=axis multibody.friction=approx1 multibody.polygon_friction=false multibody.rotary_inertia_scale=1
+      run_cases "C. axis contact, lagged Coulomb bound" $C -- \
+        multibody.contact_point=axis multibody.friction=lagged multibody.polygon_friction=false multibody.rotary_inertia_scale=1
+      run_cases "D. joint (end-cap) contacts, dContactApprox1" $C -- \
+        multibody.contact_point=joint multibody.friction=approx1 multibody.polygon_friction=false
+      run_cases "E. joint contacts, lagged bound" $C -- \
+        multibody.contact_point=joint multibody.friction=lagged multibody.polygon_friction=false
+      run_cases "F. joint contacts, lagged bound, polygon friction (the default)" $C --
+      run_cases "G. F with QuickStep, 100 iterations" $C -- multibody.solver=quick multibody.iterations=100
+      run_cases "H. F with QuickStep, 400 iterations" $C -- multibody.solver=quick multibody.iterations=400
+      run_cases "I. F with joint softness of a real string (EA 1000 N, damping 0.1 N s)" $C -- \
+        multibody.joint_stiffness=1000 multibody.joint_damping=0.1
+      run_cases "J. F without the speculative contact margin" $C -- multibody.contact_margin=0
+      ;;
+    seglen)
+      echo "### Segment length against the rod radius (default configuration)"
+      echo
+      echo "Wrap centreline radius 3.49 mm; s = 0.3 m / N. Chord angle 2 asin(s / 2 r)."
+      for n in 60 90 120 180; do
+        run_cases "N = $n (s = $(awk -v n=$n 'BEGIN{printf "%.2f", 300/n}') mm)" capstan_pi capstan_3pi -- multibody.segments=$n
+      done
+      run_cases "N = 90 without polygon friction" capstan_pi capstan_3pi -- multibody.segments=90 multibody.polygon_friction=false
+      run_cases "N = 180 without polygon friction" capstan_pi capstan_3pi -- multibody.segments=180 multibody.polygon_friction=false
+      ;;
+    timestep)
+      echo "### Time step and rotary inertia (looping run, M/m = 7.88, N = 150)"
+      echo
+      echo "The chain's zig-zag mode is integrated with ODE's explicit geometry: it is stable"
+      echo "only for dt below about rg sqrt(2 lambda / T) / 2 (rg the segments' radius of"
+      echo "gyration); rotary_inertia_scale k raises rg to s sqrt(k / 12)."
+      echo
+      echo "| rotary_inertia_scale | dt (s) | result |"
+      echo "|---|---|---|"
+      for cfg in "1 2e-5" "1 4e-5" "10 4e-5" "10 8e-5" "30 7e-5" "100 1.25e-4"; do
+        set -- $cfg
+        row=$("$study" loop 7.88 multibody.segments=150 multibody.rotary_inertia_scale=$1 multibody.dt=$2 2>&1 | tail -1)
+        echo "| $1 | $2 | $row"
+      done
+      ;;
+    converge)
+      echo "### Convergence of the looping run (M/m = 7.88)"
+      echo
+      loop_header | sed 's/^| M\/m |/| N, dt |/'
+      for cfg in "120 4e-5" "150 4e-5" "150 2e-5" "200 4e-5" "200 2e-5" "300 2e-5"; do
+        set -- $cfg
+        row=$("$study" loop 7.88 multibody.segments=$1 multibody.dt=$2 2>&1 | tail -1 | sed 's/^| 7.88 |//')
+        echo "| $1, $2 |$row"
+      done
+      ;;
+    looping)
+      echo "### The looping runs (experimental setup, default configuration)"
+      echo
+      loop_header
+      for r in 7.88 12.92 18.16 29.03; do
+        "$study" loop $r --out "$out/looping_$r.csv" 2>&1 | tail -1
+      done
+      ;;
+    cost)
+      echo "### Cost per step (dWorldStep, looping geometry, default configuration)"
+      echo
+      echo "| N | dt (s) | ms per step | us per segment-step | real-time factor |"
+      echo "|---|---|---|---|---|"
+      for n in 50 100 200 400; do
+        "$study" cost $n 2>&1 | tail -1
+      done
+      ;;
+    defaults)
+      echo "### The analytic cases with the default configuration"
+      run_cases "validation cases" atwood capstan_pi capstan_3pi hold slip pendulum energy energy_no_rod -- multibody.segments=120
+      ;;
+    esac
+  } > "$file"
+done
+echo "done: $out/study_*.md" >&2

@@ -1,0 +1,145 @@
+/* The multibody model's pure pieces: the release drape (geometry only, no
+ * ODE), the polygon friction coefficient, the friction bound and the angle
+ * helpers. Expected values from geometry and the capstan law. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "mb_cases.h"
+#include "mb_internal.h"
+
+static int failures;
+
+#define CHECK(cond, ...)                                                                           \
+  do {                                                                                             \
+    if (!(cond)) {                                                                                 \
+      failures++;                                                                                  \
+      printf("FAIL %s:%d: ", __FILE__, __LINE__);                                                  \
+      printf(__VA_ARGS__);                                                                         \
+      printf("\n");                                                                                \
+    }                                                                                              \
+  } while (0)
+
+/* Distance from the rod axis (z) to the segment a-b, in the x-y plane. */
+static double axis_distance(const double *a, const double *b) {
+  double p[3] = {0, 0, 0}, q[3], a2[3] = {a[0], a[1], 0}, b2[3] = {b[0], b[1], 0};
+  lp_mb_closest_on_segment(a2, b2, p, q);
+  return hypot(q[0], q[1]);
+}
+
+static void check_drape(double theta0, int n, const char *contact) {
+  char th[64], segs[64], cp[64];
+  snprintf(th, sizeof th, "release.theta0=%.17g", theta0);
+  snprintf(segs, sizeof segs, "multibody.segments=%d", n);
+  snprintf(cp, sizeof cp, "multibody.contact_point=%s", contact);
+  const char *sets[] = {th, segs, cp};
+  lp_scenario sc;
+  lp_error err;
+  if (mbc_scenario(&sc, sets, 3, NULL, &err) != LP_OK) {
+    CHECK(0, "scenario rejected: %s", err.msg);
+    return;
+  }
+  lp_mb_geometry g;
+  if (lp_mb_geometry_from(&sc, &g, &err) != LP_OK) {
+    CHECK(0, "geometry rejected: %s", err.msg);
+    return;
+  }
+  double(*p)[3] = malloc(sizeof(double[3]) * (size_t)(n + 1));
+  double heavy;
+  if (lp_mb_release_points(&sc, &g, p, &heavy, &err) != LP_OK) {
+    CHECK(0, "release rejected: %s", err.msg);
+    free(p);
+    return;
+  }
+  const double s = sc.string_length / n;
+  const double rc = sc.rod_radius + sc.string_radius - sc.multibody.surface_layer;
+  const double sigma0 = M_PI + theta0;
+  double worst_len = 0, min_dist = INFINITY, turn = 0;
+  int touching = 0;
+  for (int i = 0; i < n; i++) {
+    double l = sqrt(pow(p[i + 1][0] - p[i][0], 2) + pow(p[i + 1][1] - p[i][1], 2) +
+                    pow(p[i + 1][2] - p[i][2], 2));
+    worst_len = fmax(worst_len, fabs(l - s));
+    if (g.joint_contact) {
+      double r = hypot(p[i + 1][0], p[i + 1][1]);
+      min_dist = fmin(min_dist, r);
+      touching += fabs(r - rc) < 1e-12;
+    } else {
+      double r = axis_distance(p[i], p[i + 1]);
+      min_dist = fmin(min_dist, r);
+      touching += fabs(r - rc) < 1e-12;
+    }
+    if (i > 0) {
+      double a[2] = {p[i][0] - p[i - 1][0], p[i][1] - p[i - 1][1]};
+      double b[2] = {p[i + 1][0] - p[i][0], p[i + 1][1] - p[i][1]};
+      turn += lp_mb_turn(a, b);
+    }
+  }
+  /* The wrap touches about sigma0 / D joints or chords (plus the ends). */
+  int expect_touch = (int)floor(sigma0 / g.chord_angle);
+  double d[2] = {-sin(theta0), -cos(theta0)};
+  double e[2] = {p[n][0] - p[n - 1][0], p[n][1] - p[n - 1][1]};
+  double along = hypot(e[0], e[1]);
+  double cross = (e[0] * d[1] - e[1] * d[0]) / along;
+  /* Free length from the tangent point of the free side's line. */
+  double foot = p[n][0] * d[0] + p[n][1] * d[1];
+  printf("%-8s theta0 %+.4f N %3d: |len - s| %.2g, min axis distance - rc %.2g, touching %d "
+         "(>= %d), turning - sigma0 %.2g, free length %.6g (L %.6g), heavy side %.6g\n",
+         contact, theta0, n, worst_len, min_dist - rc, touching, expect_touch, turn - sigma0,
+         foot, sc.free_length, heavy);
+  CHECK(worst_len < 1e-12 * (1 + s), "segment lengths differ from s by %g", worst_len);
+  CHECK(min_dist > rc - 1e-12, "the drape penetrates the rod by %g m", rc - min_dist);
+  CHECK(touching >= expect_touch, "only %d of >= %d wrapped %s touch the rod", touching,
+        expect_touch, g.joint_contact ? "joints" : "chords");
+  CHECK(fabs(turn - sigma0) < 1e-9, "the string turns %.12g rad, wrap %.12g", turn, sigma0);
+  CHECK(fabs(cross) < 1e-12, "the free side leaves off the direction d by %g", cross);
+  CHECK(fabs(foot - sc.free_length) <= 0.5 * s + 1e-12, "free length %g, L %g (s/2 = %g)", foot,
+        sc.free_length, 0.5 * s);
+  CHECK(fabs(p[0][0] + rc) < 1e-12, "heavy bob at x %g, not below the rod's side -%g", p[0][0],
+        rc);
+  /* The string's length is conserved: heavy side + wrap + free side. */
+  free(p);
+}
+
+int main(void) {
+  const double thetas[] = {-M_PI / 2, 0, 2 * M_PI};
+  const int ns[] = {120, 150, 301};
+  const char *modes[] = {"joint", "axis"};
+  for (int m = 0; m < 2; m++)
+    for (int t = 0; t < 3; t++)
+      for (int k = 0; k < 3; k++)
+        check_drape(thetas[t], ns[k], modes[m]);
+
+  /* Polygon friction: a point contact where the string turns by d passes
+   * (1 + mu' tan(d/2)) / (1 - mu' tan(d/2)), which must equal e^{mu d}. */
+  const double mus[] = {0.1, 0.257, 0.6};
+  for (int i = 0; i < 3; i++)
+    for (double dd = 0.05; dd < 2.0; dd += 0.35) {
+      double mp = lp_mb_polygon_mu(mus[i], dd), t = tan(0.5 * dd);
+      double ratio = (1 + mp * t) / (1 - mp * t);
+      CHECK(fabs(ratio / exp(mus[i] * dd) - 1) < 1e-12,
+            "polygon mu %g at %g rad: ratio %.15g, e^{mu d} %.15g", mus[i], dd, ratio,
+            exp(mus[i] * dd));
+    }
+  CHECK(fabs(lp_mb_polygon_mu(0.257, 1e-9) - 0.257) < 1e-12, "polygon mu at 0 turn");
+  printf("polygon friction: (1 + mu' t)/(1 - mu' t) = e^{mu d} checked\n");
+
+  /* Friction bound: mu_static below the static speed, mu above; 0 without a
+   * previous normal force. */
+  CHECK(lp_mb_friction_cap(2.0, 1e-4, 0.2, 0.3, 1e-3) == 0.3 * 2.0, "static cap");
+  CHECK(lp_mb_friction_cap(2.0, 1e-2, 0.2, 0.3, 1e-3) == 0.2 * 2.0, "kinetic cap");
+  CHECK(lp_mb_friction_cap(0.0, 1e-2, 0.2, 0.3, 1e-3) == 0.0, "no normal force, no friction");
+
+  /* Angles in the report's convention, d = (-sin theta, -cos theta). */
+  double dh[2] = {1, 0}; /* horizontal towards +x: theta = -pi/2 */
+  CHECK(fabs(lp_mb_theta_of(dh, -1.5) + M_PI / 2) < 1e-15, "theta of +x");
+  CHECK(fabs(lp_mb_theta_of(dh, 2 * M_PI - 1.5) - (1.5 * M_PI)) < 1e-12, "theta unwrapped");
+  double up[2] = {0, 1}, right[2] = {1, 0};
+  CHECK(fabs(lp_mb_turn(up, right) - M_PI / 2) < 1e-15, "clockwise turn is positive");
+  double r[2] = {0.5, 0}, v[2] = {0, -1}; /* bob at +x moving down: winding, theta grows */
+  CHECK(fabs(lp_mb_theta_rate(r, v) - 2.0) < 1e-15, "theta rate %g", lp_mb_theta_rate(r, v));
+
+  printf("test_mb_release: %s (%d failure%s)\n", failures ? "FAILED" : "passed", failures,
+         failures == 1 ? "" : "s");
+  return failures ? 1 : 0;
+}
