@@ -187,7 +187,7 @@ static void defaults_common(lp_scenario *sc) {
   mb->contact_point = LP_MB_CONTACT_JOINT;
   mb->spin_inertia_scale = 1.0;
   mb->rotary_inertia_scale = 10.0;
-  mb->max_stretch = 0.05;
+  mb->max_stretch = 0.002;
   mb->heavy_fixed = 0;
   mb->rod_contact = 1;
   mb->friction = LP_MB_FRICTION_LAGGED;

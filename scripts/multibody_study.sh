@@ -7,7 +7,7 @@
 #   scripts/multibody_study.sh [BUILD_DIR] [section...]
 # Sections: candidates seglen timestep converge looping cost defaults (all by
 # default). One simulation at a time (one core); the whole study takes about
-# an hour on one core.
+# 70 minutes on one core.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build-mb}
@@ -80,25 +80,25 @@ for section in $sections; do
       run_cases "N = 180 without polygon friction" capstan_pi capstan_3pi -- multibody.segments=180 multibody.polygon_friction=false
       ;;
     timestep)
-      echo "### Time step and rotary inertia (looping run, M/m = 7.88, N = 150)"
+      echo "### Time step and rotary inertia (looping run, M/m = 7.88, N = 200)"
       echo
       echo "The chain's zig-zag mode is integrated with ODE's explicit geometry: it is stable"
       echo "only for dt below about rg sqrt(2 lambda / T) / 2 (rg the segments' radius of"
-      echo "gyration); rotary_inertia_scale k raises rg to s sqrt(k / 12)."
+      echo "gyration, T the tension); rotary_inertia_scale k raises rg to s sqrt(k / 12)."
       echo
-      echo "| rotary_inertia_scale | dt (s) | result |"
-      echo "|---|---|---|"
-      for cfg in "1 2e-5" "1 4e-5" "10 4e-5" "10 8e-5" "30 7e-5" "100 1.25e-4"; do
+      echo "| rotary_inertia_scale | dt (s) | status | arrest time (s) | arrest drop (m) | final drop (m) | final - arrest (m) | max wrap (rad) | min free length (m) | max drop (m) | steps | wall (s) |"
+      echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+      for cfg in "1 2e-5" "1 4e-5" "10 8e-5" "30 7e-5" "100 1.25e-4"; do
         set -- $cfg
-        row=$("$study" loop 7.88 multibody.segments=150 multibody.rotary_inertia_scale=$1 multibody.dt=$2 2>&1 | tail -1)
-        echo "| $1 | $2 | $row"
+        row=$("$study" loop 7.88 multibody.rotary_inertia_scale=$1 multibody.dt=$2 2>&1 | tail -1 | sed 's/^| 7.88 |//')
+        echo "| $1 | $2 |$row"
       done
       ;;
     converge)
       echo "### Convergence of the looping run (M/m = 7.88)"
       echo
       loop_header | sed 's/^| M\/m |/| N, dt |/'
-      for cfg in "120 4e-5" "150 4e-5" "150 2e-5" "200 4e-5" "200 2e-5" "300 2e-5"; do
+      for cfg in "120 4e-5" "150 4e-5" "200 4e-5" "200 2e-5" "300 2e-5" "400 1.5e-5"; do
         set -- $cfg
         row=$("$study" loop 7.88 multibody.segments=$1 multibody.dt=$2 2>&1 | tail -1 | sed 's/^| 7.88 |//')
         echo "| $1, $2 |$row"
@@ -107,10 +107,19 @@ for section in $sections; do
     looping)
       echo "### The looping runs (experimental setup, default configuration)"
       echo
-      loop_header
-      for r in 7.88 12.92 18.16 29.03; do
-        "$study" loop $r --out "$out/looping_$r.csv" 2>&1 | tail -1
+      echo "dt is the default (4e-5 s) at M/m = 7.88 and smaller at the larger mass ratios,"
+      echo "whose catch pulls the heavy side harder (peak tension ~1.3, 3, 6, 7+ N): the"
+      echo "zig-zag limit scales as 1 / sqrt(T); dt = 4e-5 s at M/m = 29.03 stops with exit 3."
+      echo
+      loop_header | sed 's/^| M\/m |/| M\/m, dt |/'
+      for cfg in "7.88 4e-5" "12.92 2.5e-5" "18.16 2e-5" "29.03 1.5e-5"; do
+        set -- $cfg
+        row=$("$study" loop $1 --out "$out/looping_$1.csv" multibody.dt=$2 2>&1 | tail -1 | sed "s/^| $1 |//")
+        echo "| $1, $2 |$row"
       done
+      row=$("$study" loop 29.03 2>&1 | tail -2 | tr '\n' ' ')
+      echo
+      echo "M/m = 29.03 at the default dt: $row"
       ;;
     cost)
       echo "### Cost per step (dWorldStep, looping geometry, default configuration)"
@@ -123,7 +132,9 @@ for section in $sections; do
       ;;
     defaults)
       echo "### The analytic cases with the default configuration"
-      run_cases "validation cases" atwood capstan_pi capstan_3pi hold slip pendulum energy energy_no_rod -- multibody.segments=120
+      run_cases "validation cases (each case's own N; dt and the rest at the defaults except where the case sets them)" \
+        atwood hold slip pendulum energy energy_no_rod --
+      run_cases "capstan cases at N = 120 (as in ctest)" capstan_pi capstan_3pi -- multibody.segments=120
       ;;
     esac
   } > "$file"
