@@ -63,6 +63,7 @@ int lp_cli_build_scenario(const lp_cli_scenario *o, lp_base default_base, lp_sce
   if (o->scenario_path)
     base = LP_BASE_SCRIPT;
   lp_builder_init(&b, base);
+  b.for_multibody = o->runs_multibody;
   if (o->scenario_path) {
     if (lp_builder_load_file(&b, o->scenario_path, err) != LP_OK)
       return err->code;

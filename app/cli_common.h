@@ -13,6 +13,7 @@ typedef struct lp_cli_scenario {
   int nsets;
   const char *sets[LP_CLI_MAX_SETS];
   int set_position[LP_CLI_MAX_SETS];
+  int runs_multibody; /* the command will run the multibody model */
 } lp_cli_scenario;
 
 /* Consumes argv[*i] (and its value) if it is --scenario, --preset or --set.

@@ -256,6 +256,7 @@ int lp_cmd_paper(int argc, char **argv) {
       return lp_cli_report(&err);
     }
   }
+  opts.runs_multibody = with_mb;
   lp_scenario experiment, script;
   char desc[512];
   if (lp_cli_build_scenario(&opts, LP_BASE_EXPERIMENT, &experiment, desc, sizeof desc, &err))

@@ -28,6 +28,7 @@ static int run_one(int argc, char **argv, lp_model_kind kind) {
       return lp_cli_report(&err);
     }
   }
+  opts.runs_multibody = kind == LP_MODEL_MULTIBODY;
   lp_scenario sc;
   char desc[512];
   lp_base base = kind == LP_MODEL_REDUCED ? LP_BASE_SCRIPT : LP_BASE_EXPERIMENT;

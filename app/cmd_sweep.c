@@ -264,10 +264,12 @@ int lp_cmd_sweep(int argc, char **argv) {
   lp_scenario check;
   char desc[512];
   lp_base base = sw.models & LP_SWEEP_MULTIBODY ? LP_BASE_EXPERIMENT : LP_BASE_SCRIPT;
+  opts.runs_multibody = (sw.models & LP_SWEEP_MULTIBODY) != 0;
   if (lp_cli_build_scenario(&opts, base, &check, desc, sizeof desc, &err) != LP_OK)
     return lp_cli_report(&err);
   lp_builder_init(&sw.base, LP_BASE_SCRIPT);
   sw.base.sc = check;
+  sw.base.for_multibody = opts.runs_multibody;
   for (int k = 0; k < nvary; k++)
     if (lp_sweep_add_axis(&sw, varies[k], &err) != LP_OK)
       return lp_cli_report(&err);

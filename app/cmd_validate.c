@@ -208,6 +208,7 @@ int lp_cmd_validate(int argc, char **argv) {
       return lp_cli_report(&err);
     }
   }
+  o.scen.runs_multibody = !o.reference;
   lp_scenario sc;
   char desc[512];
   if (lp_cli_build_scenario(&o.scen, LP_BASE_EXPERIMENT, &sc, desc, sizeof desc, &err))

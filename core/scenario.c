@@ -504,7 +504,7 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
   RULE(mb->segments <= 100000, "multibody", "segments", "segments must be <= 100000 (got %d)",
        mb->segments);
   RULE(mb->dt > 0, "multibody", "dt", "dt must be > 0 s (got %g)", mb->dt);
-  RULE(mb->dt <= sc->output_dt, "multibody", "dt", "dt %g s is larger than output_dt %g s", mb->dt,
+  RULE(!b->for_multibody || mb->dt <= sc->output_dt, "multibody", "dt", "dt %g s is larger than output_dt %g s", mb->dt,
        sc->output_dt);
   RULE(mb->iterations >= 1, "multibody", "iterations", "iterations must be >= 1 (got %d)",
        mb->iterations);

@@ -142,6 +142,7 @@ typedef struct lp_scenario_builder {
   lp_scenario sc;
   lp_key_origin origin[LP_MAX_KEYS];
   char file[512]; /* the scenario file, kept for messages */
+  int for_multibody; /* 1: the multibody model will run (its time step must fit output_dt) */
 } lp_scenario_builder;
 
 void lp_builder_init(lp_scenario_builder *b, lp_base base);
