@@ -98,7 +98,7 @@ int lp_cli_build_scenario(const lp_cli_scenario *o, lp_base default_base, lp_sce
 int lp_cli_report(const lp_error *err) {
   if (err->code != LP_OK)
     fprintf(stderr, "lp: %s: %s\n",
-            err->code == LP_BAD_INPUT     ? "error"
+            err->code == LP_BAD_INPUT    ? "error"
             : err->code == LP_SIM_FAILED ? "simulation failed"
                                          : "tolerance exceeded",
             err->msg);

@@ -123,13 +123,13 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
   double scipy_us = NAN, octave_us = NAN;
   long scipy_nfev = 0, octave_nfev = 0;
   /* Debian's python3 (with python3-scipy), not whatever python3 is first on PATH. */
-  snprintf(cmd, sizeof cmd,
-           "p=python3; [ -x /usr/bin/python3 ] && p=/usr/bin/python3; $p %s/bench/bench_scipy.py %d "
-           "2>/dev/null",
-           LP_SOURCE_DIR, quick ? 5 : 50);
+  snprintf(
+      cmd, sizeof cmd,
+      "p=python3; [ -x /usr/bin/python3 ] && p=/usr/bin/python3; $p %s/bench/bench_scipy.py %d "
+      "2>/dev/null",
+      LP_SOURCE_DIR, quick ? 5 : 50);
   int have_scipy = external(cmd, &scipy_us, &scipy_nfev) == 0;
-  snprintf(cmd, sizeof cmd,
-           "octave --no-gui --quiet %s/bench/bench_octave.m %d 2>/dev/null",
+  snprintf(cmd, sizeof cmd, "octave --no-gui --quiet %s/bench/bench_octave.m %d 2>/dev/null",
            LP_SOURCE_DIR, quick ? 5 : 30);
   int have_octave = external(cmd, &octave_us, &octave_nfev) == 0;
   /* The harness again, right after, so the ratio compares neighbouring moments. */
@@ -144,24 +144,29 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
   if (lp_atomic_open(&f, lp_path_join(path, sizeof path, out_dir, "reduced.md"), err))
     return err->code;
   FILE *o = f.fp;
-  fprintf(o, "# Reduced model speed\n\nRegenerate with `lp bench reduced` (Release build). "
-             "Machine: %s. One core, solver memory reused across runs (CVodeReInit), summary "
-             "only (no output grid), events and roots on. %d runs per repeat, %d repeats; "
-             "median [min, max].\n\n",
+  fprintf(o,
+          "# Reduced model speed\n\nRegenerate with `lp bench reduced` (Release build). "
+          "Machine: %s. One core, solver memory reused across runs (CVodeReInit), summary "
+          "only (no output grid), events and roots on. %d runs per repeat, %d repeats; "
+          "median [min, max].\n\n",
           mach, runs, repeats);
   fprintf(o, "| run | method | us per run | runs per second | steps | RHS evaluations |\n"
              "|---|---|---|---|---|---|\n");
-  fprintf(o, "| default scenario (published script, paper-code, rtol = atol = 1e-8, 0.3 s) | "
-             "CVODE Adams | %.2f [%.2f, %.2f] | %.0f | %ld | %ld |\n",
+  fprintf(o,
+          "| default scenario (published script, paper-code, rtol = atol = 1e-8, 0.3 s) | "
+          "CVODE Adams | %.2f [%.2f, %.2f] | %.0f | %ld | %ld |\n",
           s.median, s.lo, s.hi, 1e6 / s.median, steps_s, rhs_s);
-  fprintf(o, "| same, repeated after the external solvers | CVODE Adams | %.2f [%.2f, %.2f] | "
-             "%.0f | %ld | %ld |\n",
+  fprintf(o,
+          "| same, repeated after the external solvers | CVODE Adams | %.2f [%.2f, %.2f] | "
+          "%.0f | %ld | %ld |\n",
           s2.median, s2.lo, s2.hi, 1e6 / s2.median, steps_s, rhs_s);
-  fprintf(o, "| default scenario | ARKODE Dormand-Prince 5(4) | %.2f [%.2f, %.2f] | %.0f | %ld | "
-             "%ld |\n",
+  fprintf(o,
+          "| default scenario | ARKODE Dormand-Prince 5(4) | %.2f [%.2f, %.2f] | %.0f | %ld | "
+          "%ld |\n",
           d.median, d.lo, d.hi, 1e6 / d.median, steps_d, rhs_d);
-  fprintf(o, "| experiment, corrected (stick-slip events, 0.4 s) | CVODE Adams | %.2f [%.2f, "
-             "%.2f] | %.0f | %ld | %ld |\n",
+  fprintf(o,
+          "| experiment, corrected (stick-slip events, 0.4 s) | CVODE Adams | %.2f [%.2f, "
+          "%.2f] | %.0f | %ld | %ld |\n",
           e.median, e.lo, e.hi, 1e6 / e.median, steps_e, rhs_e);
   fprintf(o, "\n## Against other solvers on the same equations, same invocation\n\n"
              "The published script's equations (bench/bench_scipy.py, bench/bench_octave.m), "
@@ -180,10 +185,11 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
             octave_nfev, octave_us / ours, octave_us / d.median);
   else
     fprintf(o, "| GNU Octave ode45 | not installed (octave) | | |\n");
-  fprintf(o, "\nWhere the time goes (callgrind, Release build): about 8,000 instructions per "
-             "CVODE step and 12,000 per Dormand-Prince step of SUNDIALS' own bookkeeping, against "
-             "about 300 per right-hand side; the serial vector kernels are replaced by small-vector "
-             "ones (reduced_model/nvector_small.c), which took 40%% off.\n");
+  fprintf(o,
+          "\nWhere the time goes (callgrind, Release build): about 8,000 instructions per "
+          "CVODE step and 12,000 per Dormand-Prince step of SUNDIALS' own bookkeeping, against "
+          "about 300 per right-hand side; the serial vector kernels are replaced by small-vector "
+          "ones (reduced_model/nvector_small.c), which took 40%% off.\n");
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
   print_file(path);
@@ -221,7 +227,8 @@ static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
   char a[96], b[96];
   snprintf(a, sizeof a, "bobs.mass_ratio=4:40:%s", n);
   snprintf(b, sizeof b, "rod.mu=0.1:0.4:%s", n);
-  if (lp_sweep_add_axis(&sw, a, err) || lp_sweep_add_axis(&sw, b, err) || lp_sweep_prepare(&sw, err))
+  if (lp_sweep_add_axis(&sw, a, err) || lp_sweep_add_axis(&sw, b, err) ||
+      lp_sweep_prepare(&sw, err))
     return err->code;
   int repeats = quick ? 1 : 5;
   double t1[8], t2[8];
@@ -237,12 +244,13 @@ static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
   lp_atomic_file f;
   if (lp_atomic_open(&f, lp_path_join(path, sizeof path, out_dir, "sweep.md"), err))
     return err->code;
-  fprintf(f.fp, "# Sweep throughput\n\nRegenerate with `lp bench sweep` (Release build). "
-                "Machine: %s. A %zu-point reduced sweep (M/m 4..40 x mu 0.1..0.4, the experiment, "
-                "corrected preset, summary rows, no files), %d repeats alternating 1 and 2 "
-                "threads; median [min, max].\n\n"
-                "| threads | seconds | points per second | speed-up |\n|---|---|---|---|\n"
-                "| 1 | %.3f [%.3f, %.3f] | %.0f | 1 |\n| 2 | %.3f [%.3f, %.3f] | %.0f | %.2fx |\n",
+  fprintf(f.fp,
+          "# Sweep throughput\n\nRegenerate with `lp bench sweep` (Release build). "
+          "Machine: %s. A %zu-point reduced sweep (M/m 4..40 x mu 0.1..0.4, the experiment, "
+          "corrected preset, summary rows, no files), %d repeats alternating 1 and 2 "
+          "threads; median [min, max].\n\n"
+          "| threads | seconds | points per second | speed-up |\n|---|---|---|---|\n"
+          "| 1 | %.3f [%.3f, %.3f] | %.0f | 1 |\n| 2 | %.3f [%.3f, %.3f] | %.0f | %.2fx |\n",
           mach, sw.npoints, repeats, s1.median, s1.lo, s1.hi, (double)sw.npoints / s1.median,
           s2.median, s2.lo, s2.hi, (double)sw.npoints / s2.median, s1.median / s2.median);
   if (lp_atomic_commit(&f, err) != LP_OK)
@@ -298,20 +306,22 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   if (lp_atomic_open(&f, lp_path_join(path, sizeof path, out_dir, "multibody.md"), err))
     return err->code;
   FILE *o = f.fp;
-  fprintf(o, "# Multibody speed\n\nRegenerate with `lp bench multibody` (Release build). Machine: "
-             "%s. One core. The experiment's scenario with the defaults (dt = %g s, solver %s), "
-             "%g s simulated per size.\n\n| N | steps | wall (s) | per step (ms) | per "
-             "segment-step (us) | real-time factor | note |\n|---|---|---|---|---|---|---|\n",
-          mach, base.multibody.dt, base.multibody.solver == LP_MB_STEP ? "dWorldStep" : "dWorldQuickStep",
-          sim);
+  fprintf(o,
+          "# Multibody speed\n\nRegenerate with `lp bench multibody` (Release build). Machine: "
+          "%s. One core. The experiment's scenario with the defaults (dt = %g s, solver %s), "
+          "%g s simulated per size.\n\n| N | steps | wall (s) | per step (ms) | per "
+          "segment-step (us) | real-time factor | note |\n|---|---|---|---|---|---|---|\n",
+          mach, base.multibody.dt,
+          base.multibody.solver == LP_MB_STEP ? "dWorldStep" : "dWorldQuickStep", sim);
   for (int k = 0; k < nsizes; k++)
     fprintf(o, "| %d | %ld | %.3f | %.4f | %.3f | %.4f | %s |\n", r[k].n, r[k].steps, r[k].wall,
             1e3 * r[k].per_step, 1e6 * r[k].per_segment_step, r[k].realtime,
             r[k].ok ? "" : r[k].note);
   if (!quick) {
     if (full_rc == LP_OK)
-      fprintf(o, "\nThe default looping run (N = %d, %g s simulated): %.1f s wall, %ld steps, "
-                 "drop %.4f m%s.\n",
+      fprintf(o,
+              "\nThe default looping run (N = %d, %g s simulated): %.1f s wall, %ld steps, "
+              "drop %.4f m%s.\n",
               base.multibody.segments, base.t_end, full_wall, full.steps,
               full.arrested ? full.arrest_drop : full.final_drop,
               full.arrested ? " at arrest" : " (not arrested)");

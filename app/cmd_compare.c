@@ -37,8 +37,9 @@ int lp_cmd_compare(int argc, char **argv) {
     }
   }
   if (nfiles != 2) {
-    lp_fail(&err, LP_BAD_INPUT, "usage: lp compare A.csv B.csv [--json F] [--plot F.png] "
-                                "[--tol channel=value]...");
+    lp_fail(&err, LP_BAD_INPUT,
+            "usage: lp compare A.csv B.csv [--json F] [--plot F.png] "
+            "[--tol channel=value]...");
     return lp_cli_report(&err);
   }
   lp_traj a = {0}, b = {0};

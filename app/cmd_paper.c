@@ -20,11 +20,20 @@
 #define LP_SOURCE_DIR "."
 #endif
 
-enum { PUBLISHED, PC_SPAN, PC_ARREST, PAPER_SPAN, PAPER_ARREST, CORR_SPAN, CORR_ARREST, MB_ARREST,
-       NCOLS };
+enum {
+  PUBLISHED,
+  PC_SPAN,
+  PC_ARREST,
+  PAPER_SPAN,
+  PAPER_ARREST,
+  CORR_SPAN,
+  CORR_ARREST,
+  MB_ARREST,
+  NCOLS
+};
 static const char *const col_names[NCOLS] = {
-    "published",   "paper_code_at_span", "paper_code_at_arrest", "paper_at_span",
-    "paper_at_arrest", "corrected_at_span", "corrected_at_arrest",  "multibody_at_arrest"};
+    "published",       "paper_code_at_span", "paper_code_at_arrest", "paper_at_span",
+    "paper_at_arrest", "corrected_at_span",  "corrected_at_arrest",  "multibody_at_arrest"};
 
 typedef struct row {
   double ratio, exp_mean, exp_unc, span;
@@ -116,8 +125,10 @@ static int write_markdown(const char *path, const row *rows, size_t nrows, int w
           "time span; \"@arrest\": when the model's heavy bob first stops (searched up to %.2g s "
           "for the reduced models).\n\n",
           exp_desc, horizon);
-  fprintf(o, "| M/m | experiment | published sim @span | paper-code @span | paper-code @arrest | "
-             "paper @span | paper @arrest | corrected @span | corrected @arrest | multibody @arrest |\n");
+  fprintf(
+      o,
+      "| M/m | experiment | published sim @span | paper-code @span | paper-code @arrest | "
+      "paper @span | paper @arrest | corrected @span | corrected @arrest | multibody @arrest |\n");
   fprintf(o, "|---|---|---|---|---|---|---|---|---|---|\n");
   for (size_t i = 0; i < nrows; i++) {
     const row *r = &rows[i];
@@ -130,8 +141,9 @@ static int write_markdown(const char *path, const row *rows, size_t nrows, int w
             r->ratio, r->exp_mean, r->exp_unc, c[PUBLISHED], r->span, c[PC_SPAN], c[PC_ARREST],
             c[PAPER_SPAN], c[PAPER_ARREST], c[CORR_SPAN], c[CORR_ARREST], c[MB_ARREST]);
   }
-  fprintf(o, "\nArrest times, s:\n\n| M/m | paper @arrest | corrected @arrest | multibody @arrest |\n"
-             "|---|---|---|---|\n");
+  fprintf(o,
+          "\nArrest times, s:\n\n| M/m | paper @arrest | corrected @arrest | multibody @arrest |\n"
+          "|---|---|---|---|\n");
   for (size_t i = 0; i < nrows; i++) {
     char a[3][32];
     fmt(a[0], sizeof a[0], rows[i].arrest_time[PAPER_ARREST], "%.3f");
@@ -165,8 +177,9 @@ static int write_markdown(const char *path, const row *rows, size_t nrows, int w
     fmt(b, sizeof b, count[k] ? sum_abs[k] / count[k] : NAN, "%.1f");
     fprintf(o, " %s |", (k == 4 && !with_mb) ? "not run" : b);
   }
-  fprintf(o, "\n\nThe report quotes a 13%% mean difference between experiment and simulation; its "
-             "own table's published column gives %.1f%%.\n",
+  fprintf(o,
+          "\n\nThe report quotes a 13%% mean difference between experiment and simulation; its "
+          "own table's published column gives %.1f%%.\n",
           count[0] ? sum_abs[0] / count[0] : NAN);
 
   fprintf(o, "\n## Does the printed script reproduce the published column?\n\n"
@@ -281,7 +294,8 @@ int lp_cmd_paper(int argc, char **argv) {
     r->exp_mean = lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "experiment_mean"));
     r->exp_unc = lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "experiment_uncertainty"));
     r->span = lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "published_time_span"));
-    r->drop[PUBLISHED] = lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "published_simulation"));
+    r->drop[PUBLISHED] =
+        lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "published_simulation"));
     r->arrest_time[PUBLISHED] = NAN;
     lp_run_summary sum;
     r->drop[PC_SPAN] = drop_of(LP_MODEL_REDUCED, &script, LP_PRESET_PAPER_CODE, r->ratio, r->span,
@@ -291,20 +305,20 @@ int lp_cmd_paper(int argc, char **argv) {
                                  1, &r->arrest_time[PC_ARREST], r->note[PC_ARREST], 160, NULL);
     r->drop[PAPER_SPAN] = drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_PAPER, r->ratio, r->span,
                                   0, &r->arrest_time[PAPER_SPAN], r->note[PAPER_SPAN], 160, NULL);
-    r->drop[PAPER_ARREST] = drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_PAPER, r->ratio,
-                                    horizon, 1, &r->arrest_time[PAPER_ARREST],
-                                    r->note[PAPER_ARREST], 160, NULL);
-    r->drop[CORR_SPAN] = drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_CORRECTED, r->ratio,
-                                 r->span, 0, &r->arrest_time[CORR_SPAN], r->note[CORR_SPAN], 160,
-                                 NULL);
-    r->drop[CORR_ARREST] = drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_CORRECTED, r->ratio,
-                                   horizon, 1, &r->arrest_time[CORR_ARREST], r->note[CORR_ARREST],
-                                   160, NULL);
+    r->drop[PAPER_ARREST] =
+        drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_PAPER, r->ratio, horizon, 1,
+                &r->arrest_time[PAPER_ARREST], r->note[PAPER_ARREST], 160, NULL);
+    r->drop[CORR_SPAN] =
+        drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_CORRECTED, r->ratio, r->span, 0,
+                &r->arrest_time[CORR_SPAN], r->note[CORR_SPAN], 160, NULL);
+    r->drop[CORR_ARREST] =
+        drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_CORRECTED, r->ratio, horizon, 1,
+                &r->arrest_time[CORR_ARREST], r->note[CORR_ARREST], 160, NULL);
     if (with_mb) {
       fprintf(stderr, "lp paper: multibody run M/m = %.2f ...\n", r->ratio);
-      r->drop[MB_ARREST] = drop_of(LP_MODEL_MULTIBODY, &experiment, experiment.reduced.preset,
-                                   r->ratio, experiment.t_end, 1, &r->arrest_time[MB_ARREST],
-                                   r->note[MB_ARREST], 160, NULL);
+      r->drop[MB_ARREST] =
+          drop_of(LP_MODEL_MULTIBODY, &experiment, experiment.reduced.preset, r->ratio,
+                  experiment.t_end, 1, &r->arrest_time[MB_ARREST], r->note[MB_ARREST], 160, NULL);
     } else {
       r->drop[MB_ARREST] = NAN;
       r->arrest_time[MB_ARREST] = NAN;
@@ -312,9 +326,9 @@ int lp_cmd_paper(int argc, char **argv) {
     r->time_matching_published = time_of_drop(&script, r->ratio, r->drop[PUBLISHED]);
   }
   char path[4200];
-  int rc = write_markdown(lp_path_join(path, sizeof path, out_dir, "paper_table.md"), rows, n,
-                          with_mb, "rod 0.003 m, theta0 = -pi/2, L = 0.5 m, mu = 0.257", horizon,
-                          &err);
+  int rc =
+      write_markdown(lp_path_join(path, sizeof path, out_dir, "paper_table.md"), rows, n, with_mb,
+                     "rod 0.003 m, theta0 = -pi/2, L = 0.5 m, mu = 0.257", horizon, &err);
   if (rc == LP_OK)
     rc = write_csv(lp_path_join(path, sizeof path, out_dir, "paper_table.csv"), rows, n, &err);
 
@@ -350,7 +364,13 @@ int lp_cmd_paper(int argc, char **argv) {
       {rx, rmb, NULL, with_mb ? n : 0, "multibody @arrest (experiment)", LP_SERIES_POINTS, 4},
   };
   lp_panel panel = {"Heavy bob drop against mass ratio (cf. the report's Fig. 25)",
-                    "mass ratio M/m", "drop (m)", series, 6, 0, 0, 1};
+                    "mass ratio M/m",
+                    "drop (m)",
+                    series,
+                    6,
+                    0,
+                    0,
+                    1};
   if (rc == LP_OK)
     rc = lp_plot_write(lp_path_join(path, sizeof path, out_dir, "paper_fig25.png"), &panel, 1, 1,
                        1100, 750, &err);

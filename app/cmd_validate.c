@@ -25,8 +25,8 @@ static lp_reduced_workspace ws;
 
 /* One switch flipped from the preset's value, for the ablation. */
 typedef struct ablation_case {
-  const char *name;  /* what the reduced model then assumes */
-  const char *set;   /* section.key=value */
+  const char *name; /* what the reduced model then assumes */
+  const char *set;  /* section.key=value */
 } ablation_case;
 
 static const ablation_case ablations[] = {
@@ -80,7 +80,8 @@ static int write_ablation(const validate_opts *o, const lp_scenario *base, const
     lp_run_summary sum;
     lp_error e;
     lp_error_clear(&e);
-    if (flip_switch(base, ablations[i].set, &sc, &e) == LP_OK && run_reduced(&sc, &tr, &sum, &e) == LP_OK) {
+    if (flip_switch(base, ablations[i].set, &sc, &e) == LP_OK &&
+        run_reduced(&sc, &tr, &sum, &e) == LP_OK) {
       lp_compare_report rep;
       if (lp_compare_trajectories(mb, &tr, &o->tol, &rep, &e) == LP_OK) {
         r->ok = 1;
@@ -106,16 +107,19 @@ static int write_ablation(const validate_opts *o, const lp_scenario *base, const
   if (lp_atomic_open(&f, lp_path_join(path, sizeof path, o->ablation_dir, "ablation.md"), err))
     return err->code;
   FILE *md = f.fp;
-  fprintf(md, "# Which assumption costs the reduced model the most?\n\n"
-              "Regenerate with `lp validate --ablate` (see README). Reference: %s (arrest drop "
-              "%.4f m at %.4f s, final drop %.4f m). Each row flips one switch of the `%s` preset "
-              "alone and compares the reduced trajectory with the reference: heavy_y RMS over the "
-              "common time span, the time heavy_y first differs by more than %.3g m, and the drop "
-              "at arrest (final drop if the model does not stop) minus the reference's.\n\n",
+  fprintf(md,
+          "# Which assumption costs the reduced model the most?\n\n"
+          "Regenerate with `lp validate --ablate` (see README). Reference: %s (arrest drop "
+          "%.4f m at %.4f s, final drop %.4f m). Each row flips one switch of the `%s` preset "
+          "alone and compares the reduced trajectory with the reference: heavy_y RMS over the "
+          "common time span, the time heavy_y first differs by more than %.3g m, and the drop "
+          "at arrest (final drop if the model does not stop) minus the reference's.\n\n",
           mb_name, mb_ev.arrest_drop, mb_ev.arrest_time, mb_ev.final_drop,
           lp_preset_name(base->reduced.preset), o->tol.value[LP_CH_HEAVY_Y]);
-  fprintf(md, "| assumption | status | drop at arrest (m) | final drop (m) | drop error (m) | "
-              "heavy_y RMS (m) | diverges at (s) | max wrap (rad) |\n|---|---|---|---|---|---|---|---|\n");
+  fprintf(
+      md,
+      "| assumption | status | drop at arrest (m) | final drop (m) | drop error (m) | "
+      "heavy_y RMS (m) | diverges at (s) | max wrap (rad) |\n|---|---|---|---|---|---|---|---|\n");
   for (size_t i = 0; i < n; i++) {
     const struct result *r = &res[i];
     char div[32], arr[32];
@@ -137,15 +141,16 @@ static int write_ablation(const validate_opts *o, const lp_scenario *base, const
   for (size_t i = 1; i < n - 2; i++)
     if (res[i].ok && (!res[worst].ok || fabs(res[i].drop_error) > fabs(res[worst].drop_error)))
       worst = i;
-  fprintf(md, "\nThe single switch that moves the drop furthest from the reference: **%s** "
-              "(drop error %+.4f m against %+.4f m for the baseline).\n",
+  fprintf(md,
+          "\nThe single switch that moves the drop furthest from the reference: **%s** "
+          "(drop error %+.4f m against %+.4f m for the baseline).\n",
           ablations[worst].name, res[worst].drop_error, res[0].drop_error);
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
   lp_csv_out c;
   if (lp_csv_out_open(&c, lp_path_join(path, sizeof path, o->ablation_dir, "ablation.csv"), err))
     return err->code;
-  const char *head[] = {"assumption", "set", "status", "arrest_drop", "final_drop",
+  const char *head[] = {"assumption", "set",         "status",          "arrest_drop", "final_drop",
                         "drop_error", "heavy_y_rms", "divergence_time", "max_wrap"};
   for (int k = 0; k < 9; k++)
     lp_csv_out_text(&c, head[k]);

@@ -76,12 +76,8 @@ int main(int argc, char **argv) {
     const char *name;
     int (*run)(int, char **);
   } commands[] = {
-      {"reduced", lp_cmd_reduced},
-      {"multibody", lp_cmd_multibody},
-      {"paper", lp_cmd_paper},
-      {"compare", lp_cmd_compare},
-      {"validate", lp_cmd_validate},
-      {"bench", lp_cmd_bench},
+      {"reduced", lp_cmd_reduced}, {"multibody", lp_cmd_multibody}, {"paper", lp_cmd_paper},
+      {"compare", lp_cmd_compare}, {"validate", lp_cmd_validate},   {"bench", lp_cmd_bench},
       {"sweep", lp_cmd_sweep},
   };
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)

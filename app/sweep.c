@@ -36,9 +36,9 @@ int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err) {
   const char *eq = strchr(spec, '=');
   const char *dot = strchr(spec, '.');
   if (!eq || !dot || dot > eq || dot == spec || eq == dot + 1 || eq[1] == '\0')
-    return lp_fail(err, LP_BAD_INPUT,
-                   "--vary '%s': expected section.key=start:stop:count[:log] or section.key=v1,v2,...",
-                   spec);
+    return lp_fail(
+        err, LP_BAD_INPUT,
+        "--vary '%s': expected section.key=start:stop:count[:log] or section.key=v1,v2,...", spec);
   snprintf(ax->section, sizeof ax->section, "%.*s", (int)(dot - spec), spec);
   snprintf(ax->name, sizeof ax->name, "%.*s", (int)(eq - dot - 1), dot + 1);
   if (strcmp(ax->section, "bobs") == 0 && strcmp(ax->name, "mass_ratio") == 0)
@@ -59,7 +59,8 @@ int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err) {
   if (strchr(buf, ',') || !strchr(buf, ':')) {
     size_t cap = 8;
     ax->values = malloc(cap * sizeof *ax->values);
-    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok;
+         tok = strtok_r(NULL, ",", &save)) {
       if (ax->n == cap)
         ax->values = realloc(ax->values, (cap *= 2) * sizeof *ax->values);
       if (parse_double(tok, &ax->values[ax->n]) != 0)
@@ -75,8 +76,9 @@ int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err) {
       parts[np++] = tok;
     double start, stop, count;
     int log_scale = np == 4 && strcmp(parts[3], "log") == 0;
-    if (!(np == 3 || log_scale) || parse_double(parts[0], &start) || parse_double(parts[1], &stop) ||
-        parse_double(parts[2], &count) || count < 1 || count != floor(count) || count > 1e7)
+    if (!(np == 3 || log_scale) || parse_double(parts[0], &start) ||
+        parse_double(parts[1], &stop) || parse_double(parts[2], &count) || count < 1 ||
+        count != floor(count) || count > 1e7)
       return lp_fail(err, LP_BAD_INPUT,
                      "--vary %s.%s: expected start:stop:count[:log] with an integer count >= 1",
                      ax->section, ax->name);
@@ -87,8 +89,8 @@ int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err) {
     ax->values = malloc(ax->n * sizeof *ax->values);
     for (size_t k = 0; k < ax->n; k++) {
       double f = ax->n == 1 ? 0 : (double)k / (double)(ax->n - 1);
-      ax->values[k] = log_scale ? exp(log(start) + f * (log(stop) - log(start)))
-                                : start + f * (stop - start);
+      ax->values[k] =
+          log_scale ? exp(log(start) + f * (log(stop) - log(start))) : start + f * (stop - start);
     }
   }
   if (ax->n == 0)
@@ -97,13 +99,11 @@ int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err) {
   return LP_OK;
 }
 
-static const char *const figure_names[] = {"status",    "final_drop",      "arrest_time",
-                                           "arrest_drop", "max_wrap",      "min_free_length",
-                                           "message"};
+static const char *const figure_names[] = {
+    "status", "final_drop", "arrest_time", "arrest_drop", "max_wrap", "min_free_length", "message"};
 #define NFIG (sizeof figure_names / sizeof figure_names[0])
-static const char *const divergence_names[] = {"heavy_y_rms", "heavy_y_max",
-                                               "heavy_y_divergence_time", "light_path_max",
-                                               "drop_difference"};
+static const char *const divergence_names[] = {
+    "heavy_y_rms", "heavy_y_max", "heavy_y_divergence_time", "light_path_max", "drop_difference"};
 #define NDIV (sizeof divergence_names / sizeof divergence_names[0])
 
 int lp_sweep_prepare(lp_sweep *sw, lp_error *err) {

@@ -8,8 +8,8 @@
 
 #include "plot.h"
 
-const char *const lp_channel_names[LP_NCHANNELS] = {"heavy_y",     "light_position", "theta",
-                                                    "free_length", "wrap_angle",     "tension_heavy"};
+const char *const lp_channel_names[LP_NCHANNELS] = {
+    "heavy_y", "light_position", "theta", "free_length", "wrap_angle", "tension_heavy"};
 const char *const lp_channel_units[LP_NCHANNELS] = {"m", "m", "rad", "m", "rad", "N"};
 const double lp_channel_default_tol[LP_NCHANNELS] = {0.01, 0.02, 0.2, 0.01, 0.2, 0.05};
 
@@ -99,9 +99,8 @@ void lp_trajectory_events(const lp_traj *tr, lp_events *ev) {
 }
 
 /* Value of a channel for one trajectory at grid time t (position: x and y). */
-static const int channel_column[LP_NCHANNELS] = {LP_COL_HEAVY_Y,     -1, LP_COL_THETA,
-                                                  LP_COL_FREE_LENGTH, LP_COL_WRAP_ANGLE,
-                                                  LP_COL_TENSION_HEAVY};
+static const int channel_column[LP_NCHANNELS] = {
+    LP_COL_HEAVY_Y, -1, LP_COL_THETA, LP_COL_FREE_LENGTH, LP_COL_WRAP_ANGLE, LP_COL_TENSION_HEAVY};
 
 typedef struct cursors {
   size_t c[LP_NREQUIRED];
@@ -268,8 +267,8 @@ static void events_json(cJSON *o, const lp_events *e) {
   json_number(o, "max_wrap", e->max_wrap);
 }
 
-void lp_compare_report_to_json(const lp_compare_report *rep, const char *name_a,
-                               const char *name_b, cJSON *obj) {
+void lp_compare_report_to_json(const lp_compare_report *rep, const char *name_a, const char *name_b,
+                               cJSON *obj) {
   cJSON_AddStringToObject(obj, "a", name_a);
   cJSON_AddStringToObject(obj, "b", name_b);
   cJSON *grid = cJSON_AddObjectToObject(obj, "grid");
@@ -312,8 +311,10 @@ static void print_value(FILE *out, double v, const char *fmt) {
 void lp_compare_report_print(const lp_compare_report *rep, const char *name_a, const char *name_b,
                              FILE *out) {
   fprintf(out, "compare   A = %s\n          B = %s\n", name_a, name_b);
-  fprintf(out, "grid      linear interpolation of both onto %zu points, dt = %.4g s, t in [%.6g, %.6g] s\n",
-          rep->npoints, rep->dt, rep->t0, rep->t1);
+  fprintf(
+      out,
+      "grid      linear interpolation of both onto %zu points, dt = %.4g s, t in [%.6g, %.6g] s\n",
+      rep->npoints, rep->dt, rep->t0, rep->t1);
   fprintf(out, "%-18s %12s %12s %9s %12s %10s %12s\n", "channel (B - A)", "rms", "max |diff|",
           "at t", "at end", "tolerance", "diverges at");
   for (int ch = 0; ch < LP_NCHANNELS; ch++) {
@@ -328,7 +329,8 @@ void lp_compare_report_print(const lp_compare_report *rep, const char *name_a, c
       fprintf(out, "%10.4f s", c->divergence_time);
     fprintf(out, "%s\n", c->exceeded ? "  EXCEEDED" : "");
   }
-  fprintf(out, "light path         max distance %.5g m, rms %.5g m (nearest point of the other path)\n",
+  fprintf(out,
+          "light path         max distance %.5g m, rms %.5g m (nearest point of the other path)\n",
           rep->path_max, rep->path_rms);
   fprintf(out, "%-18s %12s %12s %12s\n", "events", "A", "B", "B - A");
   struct {
@@ -347,9 +349,11 @@ void lp_compare_report_print(const lp_compare_report *rep, const char *name_a, c
     print_value(out, ev[i].b - ev[i].a, "%12.5g");
     fputc('\n', out);
   }
-  fprintf(out, "tolerances: * set with --tol (exceeding one exits 1); others are defaults that only "
-               "date the divergence\n");
-  fprintf(out, "verdict   %s\n", rep->exceeded_any ? "EXCEEDED a tolerance" : "within the tolerances set");
+  fprintf(out,
+          "tolerances: * set with --tol (exceeding one exits 1); others are defaults that only "
+          "date the divergence\n");
+  fprintf(out, "verdict   %s\n",
+          rep->exceeded_any ? "EXCEEDED a tolerance" : "within the tolerances set");
 }
 
 int lp_compare_plot(const lp_traj *a, const lp_traj *b, const lp_compare_report *rep,

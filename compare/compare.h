@@ -28,7 +28,7 @@ extern const double lp_channel_default_tol[LP_NCHANNELS];
 typedef struct lp_channel_report {
   double rms, max_abs, t_max, end_diff; /* end_diff: b - a at the last common time */
   double tol;
-  int tol_explicit;      /* set by the user: exceeding it fails the comparison */
+  int tol_explicit;       /* set by the user: exceeding it fails the comparison */
   double divergence_time; /* first time |diff| > tol; NaN if never */
   int exceeded;
 } lp_channel_report;
@@ -36,7 +36,7 @@ typedef struct lp_channel_report {
 typedef struct lp_events {
   double arrest_time; /* first stop after falling; NaN if none */
   double arrest_drop;
-  double final_drop;  /* -heavy_y at the file's last row */
+  double final_drop; /* -heavy_y at the file's last row */
   double max_wrap;
 } lp_events;
 
@@ -75,8 +75,8 @@ int lp_compare_series_make(const lp_traj *a, const lp_traj *b, const lp_compare_
 void lp_compare_series_free(lp_compare_series *s);
 
 struct cJSON;
-void lp_compare_report_to_json(const lp_compare_report *rep, const char *name_a,
-                               const char *name_b, struct cJSON *obj);
+void lp_compare_report_to_json(const lp_compare_report *rep, const char *name_a, const char *name_b,
+                               struct cJSON *obj);
 void lp_compare_report_print(const lp_compare_report *rep, const char *name_a, const char *name_b,
                              FILE *out);
 /* heavy_y(t) of both, the light bob's paths, the differences over time. */

@@ -9,9 +9,9 @@
 #include <unistd.h>
 
 /* Colour-blind-safe palette (Okabe-Ito), index 1..8; 15 is the ink. */
-static const int palette[9][3] = {{255, 255, 255}, {0, 114, 178}, {213, 94, 0},  {0, 158, 115},
-                                  {204, 121, 167}, {230, 159, 0}, {86, 180, 233}, {0, 0, 0},
-                                  {240, 228, 66}};
+static const int palette[9][3] = {{255, 255, 255}, {0, 114, 178},   {213, 94, 0},
+                                  {0, 158, 115},   {204, 121, 167}, {230, 159, 0},
+                                  {86, 180, 233},  {0, 0, 0},       {240, 228, 66}};
 
 static void data_range(const lp_panel *p, double *x0, double *x1, double *y0, double *y1) {
   *x0 = *y0 = INFINITY;
@@ -133,19 +133,18 @@ static void draw_panel(const lp_panel *p, double chr) {
     for (int i = 0; i < nleg; i++)
       tcol[i] = 15;
     plschr(0, 0.8);
-    static const PLINT where[4] = {PL_POSITION_TOP | PL_POSITION_RIGHT,
-                                   PL_POSITION_BOTTOM | PL_POSITION_RIGHT,
-                                   PL_POSITION_TOP | PL_POSITION_LEFT,
-                                   PL_POSITION_BOTTOM | PL_POSITION_LEFT};
+    static const PLINT where[4] = {
+        PL_POSITION_TOP | PL_POSITION_RIGHT, PL_POSITION_BOTTOM | PL_POSITION_RIGHT,
+        PL_POSITION_TOP | PL_POSITION_LEFT, PL_POSITION_BOTTOM | PL_POSITION_LEFT};
     pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-             PL_POSITION_INSIDE | where[p->legend_corner & 3], 0.01, 0.01, 0.08, 0, 15, 1, 0, 0, nleg, opts,
-             1.0, 0.65, 2.0, 0.0, tcol, texts, NULL, NULL, NULL, NULL, colors, styles, widths,
-             symcolors, symscales, symnums, symbols);
+             PL_POSITION_INSIDE | where[p->legend_corner & 3], 0.01, 0.01, 0.08, 0, 15, 1, 0, 0,
+             nleg, opts, 1.0, 0.65, 2.0, 0.0, tcol, texts, NULL, NULL, NULL, NULL, colors, styles,
+             widths, symcolors, symscales, symnums, symbols);
   }
 }
 
-int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int columns,
-                  int width, int height, lp_error *err) {
+int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int columns, int width,
+                  int height, lp_error *err) {
   /* PLplot exits the process when it cannot open its file: make sure it can. */
   char tmp[4200];
   snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path);

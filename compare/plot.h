@@ -7,7 +7,12 @@
 
 #include "lp_error.h"
 
-typedef enum { LP_SERIES_LINE, LP_SERIES_DASHED, LP_SERIES_POINTS, LP_SERIES_ERRORBARS } lp_series_kind;
+typedef enum {
+  LP_SERIES_LINE,
+  LP_SERIES_DASHED,
+  LP_SERIES_POINTS,
+  LP_SERIES_ERRORBARS
+} lp_series_kind;
 
 typedef struct lp_series {
   const double *x, *y;
@@ -22,13 +27,13 @@ typedef struct lp_panel {
   const char *title, *xlabel, *ylabel;
   const lp_series *series;
   size_t nseries;
-  int equal_aspect; /* x and y share a scale (paths in the x-y plane) */
-  int log_x;        /* x data are log10 values, labelled as powers */
+  int equal_aspect;  /* x and y share a scale (paths in the x-y plane) */
+  int log_x;         /* x data are log10 values, labelled as powers */
   int legend_corner; /* 0 top right, 1 bottom right, 2 top left, 3 bottom left */
 } lp_panel;
 
 /* columns x rows panels on one page of width x height pixels. */
-int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int columns,
-                  int width, int height, lp_error *err);
+int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int columns, int width,
+                  int height, lp_error *err);
 
 #endif

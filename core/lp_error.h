@@ -7,7 +7,7 @@
 
 enum {
   LP_OK = 0,
-  LP_EXCEEDED = 1, /* a comparison exceeded its tolerances */
+  LP_EXCEEDED = 1,  /* a comparison exceeded its tolerances */
   LP_BAD_INPUT = 2, /* unknown key, invalid value, unreadable file */
   LP_SIM_FAILED = 3 /* solver error, blow-up, string fully wound */
 };
@@ -18,8 +18,7 @@ typedef struct lp_error {
 } lp_error;
 
 /* Records the first failure only: later calls keep the original cause. Returns code. */
-int lp_fail(lp_error *err, int code, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
+int lp_fail(lp_error *err, int code, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 void lp_error_clear(lp_error *err);
 
 #endif

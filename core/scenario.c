@@ -89,8 +89,8 @@ static const lp_key_def keys[] = {
      "surface (ODE's capsule contact) | axis (moved onto the segment axis) | joint (end caps)"},
     {"multibody", "spin_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.spin_inertia_scale), NULL,
      "factor on the segments' rotational inertia"},
-    {"multibody", "rotary_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.rotary_inertia_scale),
-     NULL, "factor on the segments' inertia about their centre (bending)"},
+    {"multibody", "rotary_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.rotary_inertia_scale), NULL,
+     "factor on the segments' inertia about their centre (bending)"},
     {"multibody", "max_stretch", LP_KEY_DOUBLE, OFF(multibody.max_stretch), NULL,
      "fail when the joint gaps exceed this fraction of the string length"},
     {"multibody", "heavy_fixed", LP_KEY_BOOL, OFF(multibody.heavy_fixed), NULL,
@@ -297,8 +297,7 @@ int lp_builder_set_value(lp_scenario_builder *b, const char *section, const char
   if (!k) {
     if (!section_known(section))
       return lp_fail(err, LP_BAD_INPUT, "%s: unknown section [%s]", where, section);
-    return lp_fail(err, LP_BAD_INPUT, "%s: unknown key '%s' in section [%s]", where, name,
-                   section);
+    return lp_fail(err, LP_BAD_INPUT, "%s: unknown key '%s' in section [%s]", where, name, section);
   }
   char *field = (char *)&b->sc + k->offset;
   while (*value == ' ' || *value == '\t')
@@ -419,8 +418,8 @@ int lp_builder_set(lp_scenario_builder *b, const char *assignment, int position,
   char *eq = strchr(buf, '=');
   char *dot = strchr(buf, '.');
   if (!eq || !dot || dot > eq || dot == buf || dot + 1 == eq)
-    return lp_fail(err, LP_BAD_INPUT,
-                   "--set '%s' (argument %d): expected section.key=value", assignment, position);
+    return lp_fail(err, LP_BAD_INPUT, "--set '%s' (argument %d): expected section.key=value",
+                   assignment, position);
   *eq = '\0';
   *dot = '\0';
   lp_key_origin o = {NULL, position, 1};
@@ -479,8 +478,8 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
        "free length %g m is longer than the string (%g m)", sc->free_length, sc->string_length);
   if (lp_release_wrap(sc) >= 0)
     RULE(lp_release_heavy_length(sc) >= 0, "release", "free_length",
-         "free length %g m plus the wrapped %g m exceeds the string length %g m",
-         sc->free_length, sc->rod_radius * lp_release_wrap(sc), sc->string_length);
+         "free length %g m plus the wrapped %g m exceeds the string length %g m", sc->free_length,
+         sc->rod_radius * lp_release_wrap(sc), sc->string_length);
   RULE(sc->t_end > 0, "run", "t_end", "t_end must be > 0 s (got %g)", sc->t_end);
   RULE(sc->output_dt > 0, "run", "output_dt", "output_dt must be > 0 s (got %g)", sc->output_dt);
   RULE(sc->output_dt <= sc->t_end, "run", "output_dt", "output_dt %g s is larger than t_end %g s",
@@ -504,8 +503,8 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
   RULE(mb->segments <= 100000, "multibody", "segments", "segments must be <= 100000 (got %d)",
        mb->segments);
   RULE(mb->dt > 0, "multibody", "dt", "dt must be > 0 s (got %g)", mb->dt);
-  RULE(!b->for_multibody || mb->dt <= sc->output_dt, "multibody", "dt", "dt %g s is larger than output_dt %g s", mb->dt,
-       sc->output_dt);
+  RULE(!b->for_multibody || mb->dt <= sc->output_dt, "multibody", "dt",
+       "dt %g s is larger than output_dt %g s", mb->dt, sc->output_dt);
   RULE(mb->iterations >= 1, "multibody", "iterations", "iterations must be >= 1 (got %d)",
        mb->iterations);
   RULE(mb->erp > 0 && mb->erp <= 1, "multibody", "erp", "erp must be in (0, 1] (got %g)", mb->erp);
@@ -516,8 +515,8 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
        mb->contact_cfm);
   RULE(mb->max_correcting_vel > 0, "multibody", "max_correcting_vel",
        "max_correcting_vel must be > 0 m/s (got %g)", mb->max_correcting_vel);
-  RULE(mb->surface_layer >= 0, "multibody", "surface_layer", "surface_layer must be >= 0 m (got %g)",
-       mb->surface_layer);
+  RULE(mb->surface_layer >= 0, "multibody", "surface_layer",
+       "surface_layer must be >= 0 m (got %g)", mb->surface_layer);
   RULE(mb->contact_margin >= 0, "multibody", "contact_margin",
        "contact_margin must be >= 0 m (got %g)", mb->contact_margin);
   RULE(mb->spin_inertia_scale > 0, "multibody", "spin_inertia_scale",
@@ -526,8 +525,8 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
        "rotary_inertia_scale must be > 0 (got %g)", mb->rotary_inertia_scale);
   RULE(mb->max_stretch > 0, "multibody", "max_stretch", "max_stretch must be > 0 (got %g)",
        mb->max_stretch);
-  RULE(mb->static_speed >= 0, "multibody", "static_speed",
-       "static_speed must be >= 0 m/s (got %g)", mb->static_speed);
+  RULE(mb->static_speed >= 0, "multibody", "static_speed", "static_speed must be >= 0 m/s (got %g)",
+       mb->static_speed);
   RULE(mb->sor_w > 0 && mb->sor_w < 2, "multibody", "sor_w", "sor_w must be in (0, 2) (got %g)",
        mb->sor_w);
   RULE(mb->joint_stiffness >= 0, "multibody", "joint_stiffness",

@@ -32,8 +32,8 @@ typedef struct lp_reduced_switches {
 typedef struct lp_reduced_config {
   lp_preset preset;
   lp_reduced_switches sw;
-  double omega;             /* rad/s, the script's constant in eq. 21 */
-  double rtol, atol;        /* integrator tolerances */
+  double omega;      /* rad/s, the script's constant in eq. 21 */
+  double rtol, atol; /* integrator tolerances */
   lp_method method;
   double wound_free_length; /* m: free length at which the light bob counts as wound on */
   int heavy_fixed;          /* 1: the heavy bob is held (pendulum checks) */
@@ -51,29 +51,29 @@ typedef enum { LP_MB_CONTACT_SURFACE, LP_MB_CONTACT_AXIS, LP_MB_CONTACT_JOINT } 
 
 /* Multibody settings; see multibody_model/ for what each one does. */
 typedef struct lp_multibody_config {
-  int segments;               /* N capsules in the string */
-  double dt;                  /* s, fixed step */
-  lp_mb_solver solver;        /* dWorldQuickStep or dWorldStep */
-  int iterations;             /* QuickStep iterations */
-  double erp, cfm;            /* joint error reduction / constraint force mixing */
+  int segments;        /* N capsules in the string */
+  double dt;           /* s, fixed step */
+  lp_mb_solver solver; /* dWorldQuickStep or dWorldStep */
+  int iterations;      /* QuickStep iterations */
+  double erp, cfm;     /* joint error reduction / constraint force mixing */
   double contact_erp, contact_cfm;
-  double max_correcting_vel;  /* m/s, contact correcting velocity cap */
-  double surface_layer;       /* m, allowed contact penetration */
-  double contact_margin;      /* m, joint contacts: speculative contact within this gap */
-  int planar;                 /* 1: motion kept in the x-y plane */
+  double max_correcting_vel;         /* m/s, contact correcting velocity cap */
+  double surface_layer;              /* m, allowed contact penetration */
+  double contact_margin;             /* m, joint contacts: speculative contact within this gap */
+  int planar;                        /* 1: motion kept in the x-y plane */
   lp_mb_contact_point contact_point; /* where a rod contact acts on the string */
-  double spin_inertia_scale;  /* multiplies the segments' inertia about their own axis */
+  double spin_inertia_scale;         /* multiplies the segments' inertia about their own axis */
   double rotary_inertia_scale; /* multiplies the segments' inertia about their centre (bending) */
-  double max_stretch;         /* fail when joint gaps sum beyond this fraction of length */
-  int heavy_fixed;            /* 1: the heavy bob is held (pendulum checks) */
-  int rod_contact;            /* 0: no string-rod collision (energy checks) */
-  lp_mb_friction friction;    /* friction bound: lagged normal force, or dContactApprox1 */
-  int polygon_friction;       /* 1: joint contacts' mu corrected for the polygon's corner angle */
-  double static_speed;        /* m/s: slip below this in the previous step uses mu_static */
-  int warm_start;             /* 1: previous step's joint and contact forces applied first */
-  double sor_w;               /* QuickStep over-relaxation */
-  double joint_stiffness;     /* N, string EA for joint ERP/CFM (0: use erp and cfm) */
-  double joint_damping;       /* N s, string axial damping with joint_stiffness */
+  double max_stretch;          /* fail when joint gaps sum beyond this fraction of length */
+  int heavy_fixed;             /* 1: the heavy bob is held (pendulum checks) */
+  int rod_contact;             /* 0: no string-rod collision (energy checks) */
+  lp_mb_friction friction;     /* friction bound: lagged normal force, or dContactApprox1 */
+  int polygon_friction;        /* 1: joint contacts' mu corrected for the polygon's corner angle */
+  double static_speed;         /* m/s: slip below this in the previous step uses mu_static */
+  int warm_start;              /* 1: previous step's joint and contact forces applied first */
+  double sor_w;                /* QuickStep over-relaxation */
+  double joint_stiffness;      /* N, string EA for joint ERP/CFM (0: use erp and cfm) */
+  double joint_damping;        /* N s, string axial damping with joint_stiffness */
 } lp_multibody_config;
 
 typedef struct lp_scenario {
@@ -125,9 +125,9 @@ typedef struct lp_key_def {
   const char *section;
   const char *name;
   lp_key_type type;
-  size_t offset;                /* into lp_scenario */
-  const char *const *choices;   /* LP_KEY_ENUM: names, NULL-terminated */
-  const char *doc;              /* unit and meaning, one line */
+  size_t offset;              /* into lp_scenario */
+  const char *const *choices; /* LP_KEY_ENUM: names, NULL-terminated */
+  const char *doc;            /* unit and meaning, one line */
 } lp_key_def;
 
 size_t lp_key_count(void);
@@ -141,7 +141,7 @@ const lp_key_def *lp_key_find(const char *section, const char *name, size_t *ind
 typedef struct lp_scenario_builder {
   lp_scenario sc;
   lp_key_origin origin[LP_MAX_KEYS];
-  char file[512]; /* the scenario file, kept for messages */
+  char file[512];    /* the scenario file, kept for messages */
   int for_multibody; /* 1: the multibody model will run (its time step must fit output_dt) */
 } lp_scenario_builder;
 

@@ -38,8 +38,8 @@ void lp_summary_print(const lp_run_summary *s, FILE *out) {
           s->status_detail);
   fprintf(out, "simulated        %.6g s of %.6g s\n", s->t_stop, s->t_end);
   if (s->arrested)
-    fprintf(out, "heavy bob        arrested at t = %.6f s after a drop of %.6f m\n",
-            s->arrest_time, s->arrest_drop);
+    fprintf(out, "heavy bob        arrested at t = %.6f s after a drop of %.6f m\n", s->arrest_time,
+            s->arrest_drop);
   else
     fprintf(out, "heavy bob        not arrested\n");
   fprintf(out, "final drop       %.6f m at t = %.6g s\n", s->final_drop, s->t_stop);

@@ -16,30 +16,30 @@ typedef struct lp_summary_value {
 } lp_summary_value;
 
 typedef struct lp_run_summary {
-  char model[32];        /* "reduced" or "multibody" */
-  char variant[64];      /* preset / method, solver */
-  char scenario[512];    /* where the scenario came from */
-  char status[32];       /* completed | arrested | wound | failed */
+  char model[32];     /* "reduced" or "multibody" */
+  char variant[64];   /* preset / method, solver */
+  char scenario[512]; /* where the scenario came from */
+  char status[32];    /* completed | arrested | wound | failed */
   char status_detail[1024];
-  int exit_code;         /* 0 or 3 */
-  double t_end;          /* s, requested */
-  double t_stop;         /* s, reached */
-  int arrested;          /* 1: the heavy bob came to rest and stayed */
-  double arrest_time;    /* s */
-  double arrest_drop;    /* m, drop of the heavy bob at arrest */
-  double final_drop;     /* m, -heavy_y at t_stop */
-  double max_drop;       /* m */
-  double max_drop_time;  /* s */
-  double max_wrap;       /* rad */
-  double max_wrap_time;  /* s */
+  int exit_code;               /* 0 or 3 */
+  double t_end;                /* s, requested */
+  double t_stop;               /* s, reached */
+  int arrested;                /* 1: the heavy bob came to rest and stayed */
+  double arrest_time;          /* s */
+  double arrest_drop;          /* m, drop of the heavy bob at arrest */
+  double final_drop;           /* m, -heavy_y at t_stop */
+  double max_drop;             /* m */
+  double max_drop_time;        /* s */
+  double max_wrap;             /* rad */
+  double max_wrap_time;        /* s */
   double min_free_length;      /* m */
   double min_free_length_time; /* s */
-  int wound;             /* 1: the free length reached the wound threshold */
-  double wound_time;     /* s */
-  long steps;            /* integrator or time steps */
-  long rhs_evals;        /* right-hand side evaluations (reduced) */
+  int wound;                   /* 1: the free length reached the wound threshold */
+  double wound_time;           /* s */
+  long steps;                  /* integrator or time steps */
+  long rhs_evals;              /* right-hand side evaluations (reduced) */
   double wall_seconds;
-  size_t nextra;         /* model-specific figures */
+  size_t nextra; /* model-specific figures */
   lp_summary_value extra[LP_SUMMARY_MAX_EXTRA];
 } lp_run_summary;
 

@@ -10,8 +10,8 @@
 #include "atomic_file.h"
 
 const char *const lp_required_columns[LP_NREQUIRED] = {
-    "t",          "heavy_y",     "heavy_vy",   "light_x",       "light_y",
-    "theta",      "theta_dot",   "free_length", "wrap_angle",   "tension_heavy"};
+    "t",     "heavy_y",   "heavy_vy",    "light_x",    "light_y",
+    "theta", "theta_dot", "free_length", "wrap_angle", "tension_heavy"};
 
 static char *dup_string(const char *s) {
   size_t n = strlen(s) + 1;
@@ -112,8 +112,8 @@ typedef struct reader {
   const char *const *required;
   size_t nrequired;
   const char *increasing; /* column that must strictly increase, or NULL */
-  size_t line;  /* current row's line number (1 = header) */
-  size_t field; /* field index within the row */
+  size_t line;            /* current row's line number (1 = header) */
+  size_t field;           /* field index within the row */
   double *row;
   int header_done;
 } reader;
@@ -210,8 +210,8 @@ int lp_traj_read_csv(lp_traj *tr, const char *path, lp_error *err) {
   return lp_table_read_csv(tr, path, lp_required_columns, LP_NREQUIRED, "t", err);
 }
 
-int lp_table_read_csv(lp_traj *tr, const char *path, const char *const *required,
-                      size_t nrequired, const char *increasing, lp_error *err) {
+int lp_table_read_csv(lp_traj *tr, const char *path, const char *const *required, size_t nrequired,
+                      const char *increasing, lp_error *err) {
   memset(tr, 0, sizeof *tr);
   FILE *fp = fopen(path, "rb");
   if (!fp)

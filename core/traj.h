@@ -52,7 +52,7 @@ int lp_traj_write_csv(const lp_traj *tr, const char *path, lp_error *err);
 int lp_traj_read_csv(lp_traj *tr, const char *path, lp_error *err);
 /* Any all-numeric CSV table (fixtures, the paper's table) with the same rules:
  * the named columns must exist; `increasing` (or NULL) must strictly increase. */
-int lp_table_read_csv(lp_traj *tr, const char *path, const char *const *required,
-                      size_t nrequired, const char *increasing, lp_error *err);
+int lp_table_read_csv(lp_traj *tr, const char *path, const char *const *required, size_t nrequired,
+                      const char *increasing, lp_error *err);
 
 #endif

@@ -18,15 +18,15 @@ typedef int (*lp_ode_rhs)(double t, const double *y, double *dy, void *user);
 typedef int (*lp_ode_roots)(double t, const double *y, double *g, void *user);
 
 typedef struct lp_integrator_problem {
-  int n;              /* state size */
+  int n; /* state size */
   lp_ode_rhs rhs;
   lp_ode_roots roots; /* NULL: none */
   int nroots;
   const int *root_directions; /* +1 rising, -1 falling, 0 both */
   void *user;
   double rtol, atol;
-  long max_steps;     /* per advance call */
-  double t_stop;      /* never step past this time (the end of the run) */
+  long max_steps; /* per advance call */
+  double t_stop;  /* never step past this time (the end of the run) */
 } lp_integrator_problem;
 
 typedef struct lp_integrator {

@@ -10,13 +10,11 @@
 
 #include "integrator.h"
 
-
-
 #define CHECK(call)                                                                                \
   do {                                                                                             \
     int flag_ = (call);                                                                            \
     if (flag_ < 0)                                                                                 \
-      return lp_fail(err, LP_SIM_FAILED, "CVODE set-up failed: %s returned %d", #call, flag_);   \
+      return lp_fail(err, LP_SIM_FAILED, "CVODE set-up failed: %s returned %d", #call, flag_);     \
   } while (0)
 
 static int cvode_start(lp_integrator *ig, double t0, const double *y0, lp_error *err) {

@@ -10,14 +10,14 @@ const char *const lp_reduced_extra_columns[LP_REDUCED_NEXTRA] = {"tension_light"
 
 /* Root functions SUNDIALS watches. Inactive ones hold a constant sign. */
 enum {
-  ROOT_HEAVY_STOP,   /* y_dot = 0 while sliding */
-  ROOT_SLIP_DOWN,    /* stuck, and the weight beats T_light e^{mu_s sigma} */
-  ROOT_SLIP_UP,      /* stuck, and T_light e^{-mu_s sigma} beats the weight */
-  ROOT_WOUND,        /* free length reaches the wound threshold */
-  ROOT_WRAP_ZERO,    /* drape geometry: the string leaves the rod */
-  ROOT_MIN_LENGTH,   /* dl/dt = 0 from below: a minimum of l */
-  ROOT_MAX_WRAP,     /* theta_dot = 0 from above: a maximum of sigma */
-  ROOT_SLACK,        /* the light side's tension falls through zero: the string goes slack */
+  ROOT_HEAVY_STOP, /* y_dot = 0 while sliding */
+  ROOT_SLIP_DOWN,  /* stuck, and the weight beats T_light e^{mu_s sigma} */
+  ROOT_SLIP_UP,    /* stuck, and T_light e^{-mu_s sigma} beats the weight */
+  ROOT_WOUND,      /* free length reaches the wound threshold */
+  ROOT_WRAP_ZERO,  /* drape geometry: the string leaves the rod */
+  ROOT_MIN_LENGTH, /* dl/dt = 0 from below: a minimum of l */
+  ROOT_MAX_WRAP,   /* theta_dot = 0 from above: a maximum of sigma */
+  ROOT_SLACK,      /* the light side's tension falls through zero: the string goes slack */
   NROOTS
 };
 static const int root_directions[NROOTS] = {0, +1, +1, -1, -1, +1, -1, -1};
@@ -41,9 +41,7 @@ static int rhs(double t, const double *y, double *dy, void *user) {
   return 0;
 }
 
-static double hold_mu(const lp_reduced_params *p) {
-  return p->sw.sticking ? p->mu_static : p->mu;
-}
+static double hold_mu(const lp_reduced_params *p) { return p->sw.sticking ? p->mu_static : p->mu; }
 
 static int roots(double t, const double *y, double *g, void *user) {
   (void)t;
@@ -201,9 +199,16 @@ int lp_reduced_run(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *tra
     goto done;
   }
 
-  lp_integrator_problem prob = {LP_REDUCED_NSTATE, rhs,   roots,          NROOTS,
-                                root_directions,   &c,    sc->reduced.rtol, sc->reduced.atol,
-                                sc->reduced.max_steps, sc->t_end};
+  lp_integrator_problem prob = {LP_REDUCED_NSTATE,
+                                rhs,
+                                roots,
+                                NROOTS,
+                                root_directions,
+                                &c,
+                                sc->reduced.rtol,
+                                sc->reduced.atol,
+                                sc->reduced.max_steps,
+                                sc->t_end};
   if (lp_integrator_start(&ws->ig, sc->reduced.method, &prob, 0.0, s, err) != LP_OK) {
     fail = err->code;
     goto done;
@@ -260,8 +265,8 @@ int lp_reduced_run(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *tra
         }
         snprintf(sum->status, sizeof sum->status, "wound");
         snprintf(sum->status_detail, sizeof sum->status_detail,
-                 "the light bob reached the rod (free length %.3g m) at t = %.6f s",
-                 c.wound_length, t);
+                 "the light bob reached the rod (free length %.3g m) at t = %.6f s", c.wound_length,
+                 t);
         finished = 1;
       }
       if (found[ROOT_WRAP_ZERO] && !finished) {
@@ -287,7 +292,7 @@ int lp_reduced_run(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *tra
         c.mode = next;
         tk.mode_switches++;
       } else if (c.mode == LP_HEAVY_STUCK && (found[ROOT_SLIP_DOWN] || found[ROOT_SLIP_UP])) {
-        c.mode = found[ROOT_SLIP_DOWN] ? LP_HEAVY_SLIP_DOWN
+        c.mode = found[ROOT_SLIP_DOWN]                          ? LP_HEAVY_SLIP_DOWN
                  : p->sw.friction_direction == LP_FRICTION_SLIP ? LP_HEAVY_SLIP_UP
                                                                 : LP_HEAVY_SLIP_DOWN;
         s[LP_Y_DOT] = 0.0;
@@ -330,8 +335,8 @@ done:
     sum->max_wrap = lp_wrap_angle(sc->theta0);
   if (!isfinite(sum->min_free_length))
     sum->min_free_length = lp_free_length(p, sc->theta0, sc->y0);
-  lp_summary_add(sum, "min_tension_light", isfinite(tk.min_tension_light) ? tk.min_tension_light : 0,
-                 "N");
+  lp_summary_add(sum, "min_tension_light",
+                 isfinite(tk.min_tension_light) ? tk.min_tension_light : 0, "N");
   lp_summary_add(sum, "stuck_at_end", c.mode == LP_HEAVY_STUCK ? 1 : 0, "");
   lp_summary_add(sum, "mode_switches", tk.mode_switches, "");
   if (tk.stopped_once)

@@ -13,7 +13,8 @@ enum { LP_THETA, LP_THETA_DOT, LP_Y, LP_Y_DOT, LP_REDUCED_NSTATE };
 
 /* How the heavy bob moves, which decides the sign of the capstan friction. */
 typedef enum {
-  LP_HEAVY_SLIP_DOWN, /* falling: string slides towards the heavy bob, T_heavy = T_light e^{+mu sigma} */
+  LP_HEAVY_SLIP_DOWN, /* falling: string slides towards the heavy bob, T_heavy = T_light e^{+mu
+                         sigma} */
   LP_HEAVY_SLIP_UP,   /* rising: slides away, e^{-mu sigma} (with friction_direction = slip) */
   LP_HEAVY_STUCK,     /* held by static friction (or by hand: heavy_fixed) */
 } lp_heavy_mode;

@@ -90,7 +90,8 @@ int main(int argc, char **argv) {
     if (rc == 0)
       rc = lp_builder_finish(&b, &sc, &err);
     if (rc) {
-      EXPECT(rc == 2 && err.msg[0], "run %d: rejected with code %d and message '%s'", k, rc, err.msg);
+      EXPECT(rc == 2 && err.msg[0], "run %d: rejected with code %d and message '%s'", k, rc,
+             err.msg);
       n_bad_input++;
       continue;
     }

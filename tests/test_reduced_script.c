@@ -13,7 +13,8 @@ static void run_case(const lp_traj *fx, size_t row, const char *method) {
   int col_ratio = lp_traj_column(fx, "mass_ratio"), col_mu = lp_traj_column(fx, "mu"),
       col_r = lp_traj_column(fx, "rod_radius"), col_th = lp_traj_column(fx, "theta0"),
       col_t = lp_traj_column(fx, "t_end");
-  snprintf(sets[0], sizeof sets[0], "bobs.M=%.12g", 0.0039 * lp_traj_at(fx, row, (size_t)col_ratio));
+  snprintf(sets[0], sizeof sets[0], "bobs.M=%.12g",
+           0.0039 * lp_traj_at(fx, row, (size_t)col_ratio));
   snprintf(sets[1], sizeof sets[1], "rod.mu=%.12g", lp_traj_at(fx, row, (size_t)col_mu));
   snprintf(sets[2], sizeof sets[2], "rod.radius=%.12g", lp_traj_at(fx, row, (size_t)col_r));
   snprintf(sets[3], sizeof sets[3], "release.theta0=%.12g", lp_traj_at(fx, row, (size_t)col_th));
@@ -46,8 +47,8 @@ static void run_case(const lp_traj *fx, size_t row, const char *method) {
 
 int main(int argc, char **argv) {
   const char *path = argc > 1 ? argv[1] : "tests/fixtures/paper_code_octave.csv";
-  const char *cols[] = {"mass_ratio", "mu", "rod_radius", "theta0", "t_end", "heavy_y_end",
-                        "theta_end"};
+  const char *cols[] = {"mass_ratio", "mu",          "rod_radius", "theta0",
+                        "t_end",      "heavy_y_end", "theta_end"};
   lp_traj fx;
   lp_error err;
   lp_error_clear(&err);

@@ -27,8 +27,8 @@ static int test_failures = 0;
   do {                                                                                             \
     double g_ = (got), w_ = (want), t_ = (tol);                                                    \
     int ok_ = fabs(g_ - w_) <= t_;                                                                 \
-    printf("%s %-48s got %.10g want %.10g (|diff| %.3g, tol %.3g)\n", ok_ ? "ok  " : "FAIL",     \
-           what, g_, w_, fabs(g_ - w_), t_);                                                       \
+    printf("%s %-48s got %.10g want %.10g (|diff| %.3g, tol %.3g)\n", ok_ ? "ok  " : "FAIL", what, \
+           g_, w_, fabs(g_ - w_), t_);                                                             \
     if (!ok_)                                                                                      \
       test_failures++;                                                                             \
   } while (0)
@@ -39,7 +39,7 @@ static int test_failures = 0;
     double g_ = (got), w_ = (want), r_ = (rel);                                                    \
     double e_ = fabs(g_ / w_ - 1);                                                                 \
     int ok_ = e_ <= r_;                                                                            \
-    printf("%s %-48s got %.10g want %.10g (rel %.3g, tol %.3g)\n", ok_ ? "ok  " : "FAIL", what,  \
+    printf("%s %-48s got %.10g want %.10g (rel %.3g, tol %.3g)\n", ok_ ? "ok  " : "FAIL", what,    \
            g_, w_, e_, r_);                                                                        \
     if (!ok_)                                                                                      \
       test_failures++;                                                                             \

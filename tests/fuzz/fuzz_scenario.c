@@ -47,9 +47,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     abort(); /* the loader only ever accepts or rejects */
   if (rc == 2 && err.msg[0] == '\0')
     abort(); /* a rejection names what is wrong */
-  if (rc == 0 && !(sc.light_mass > 0 && sc.heavy_mass > 0 && sc.rod_radius > 0 &&
-                   sc.t_end > 0 && sc.output_dt > 0 && sc.output_dt <= sc.t_end &&
-                   sc.free_length > 0 && sc.free_length <= sc.string_length))
+  if (rc == 0 && !(sc.light_mass > 0 && sc.heavy_mass > 0 && sc.rod_radius > 0 && sc.t_end > 0 &&
+                   sc.output_dt > 0 && sc.output_dt <= sc.t_end && sc.free_length > 0 &&
+                   sc.free_length <= sc.string_length))
     abort(); /* an accepted scenario obeys every rule */
   free(text);
   return 0;
