@@ -196,6 +196,8 @@ int lp_cmd_sweep(int argc, char **argv) {
   lp_error_clear(&err);
   static lp_cli_scenario opts;
   static lp_sweep sw;
+  memset(&opts, 0, sizeof opts); /* large, so static; fresh for each call (lp study calls twice) */
+  memset(&sw, 0, sizeof sw);
   const char *out = NULL;
   int threads = 0, resume = 0, quiet = 0;
   long shard_k = 1, shard_n = 1;

@@ -143,26 +143,23 @@ static void draw_panel(const lp_panel *p, double chr) {
   }
 }
 
-int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int columns, int width,
-                  int height, lp_error *err) {
-  /* PLplot exits the process when it cannot open its file: make sure it can. */
-  char tmp[4200];
-  snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path);
+/* PLplot exits the process when it cannot open its file: open it first. */
+static int plot_begin(const char *path, char *tmp, size_t n, int width, int height, lp_error *err) {
+  snprintf(tmp, n, "%s.tmpXXXXXX", path);
   int fd = mkstemp(tmp);
   if (fd < 0)
     return lp_fail(err, LP_BAD_INPUT, "%s: cannot write plot: %s", path, strerror(errno));
   close(fd);
-  int rows = (int)((npanels + (size_t)columns - 1) / (size_t)columns);
   plsdev("pngcairo");
   plsfnam(tmp);
   plspage(0, 0, width, height, 0, 0);
   for (int i = 0; i < 9; i++)
     plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
   plscol0(15, 0, 0, 0);
-  plssub(columns, rows);
-  plinit();
-  for (size_t i = 0; i < npanels; i++)
-    draw_panel(&panels[i], columns >= 3 ? 0.65 : columns == 2 ? 0.8 : 0.9);
+  return LP_OK;
+}
+
+static int plot_end(const char *path, const char *tmp, lp_error *err) {
   plend();
   if (rename(tmp, path) != 0) {
     int e = errno;
@@ -170,4 +167,78 @@ int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int 
     return lp_fail(err, LP_BAD_INPUT, "%s: cannot write plot: %s", path, strerror(e));
   }
   return LP_OK;
+}
+
+static double cell_edge(const double *c, size_t n, size_t i) {
+  if (n == 1)
+    return i == 0 ? c[0] - 0.5 : c[0] + 0.5;
+  if (i == 0)
+    return c[0] - 0.5 * (c[1] - c[0]);
+  if (i == n)
+    return c[n - 1] + 0.5 * (c[n - 1] - c[n - 2]);
+  return 0.5 * (c[i - 1] + c[i]);
+}
+
+int lp_plot_heatmap(const char *path, const lp_heatmap *h, int width, int height, lp_error *err) {
+  char tmp[4200];
+  if (plot_begin(path, tmp, sizeof tmp, width, height, err) != LP_OK)
+    return err->code;
+  /* Diverging map: blue (negative), white (zero), vermillion (positive). */
+  PLFLT pos[3] = {0, 0.5, 1}, r[3] = {0.0, 1, 0.84}, g[3] = {0.45, 1, 0.37}, b[3] = {0.7, 1, 0};
+  plscmap1n(256);
+  plscmap1l(1, 3, pos, r, g, b, NULL);
+  plinit();
+  pladv(0);
+  plvpor(0.12, 0.95, 0.12, 0.88);
+  double x0 = cell_edge(h->x, h->nx, 0), x1 = cell_edge(h->x, h->nx, h->nx);
+  double y0 = cell_edge(h->y, h->ny, 0), y1 = cell_edge(h->y, h->ny, h->ny);
+  plwind(x0, x1, y0, y1);
+  double vmax = 0;
+  for (size_t k = 0; k < h->nx * h->ny; k++)
+    if (isfinite(h->v[k]))
+      vmax = fmax(vmax, fabs(h->v[k]));
+  if (vmax == 0)
+    vmax = 1;
+  plschr(0, 0.8);
+  for (size_t j = 0; j < h->ny; j++) {
+    for (size_t i = 0; i < h->nx; i++) {
+      double v = h->v[j * h->nx + i];
+      PLFLT cx[4] = {cell_edge(h->x, h->nx, i), cell_edge(h->x, h->nx, i + 1),
+                     cell_edge(h->x, h->nx, i + 1), cell_edge(h->x, h->nx, i)};
+      PLFLT cy[4] = {cell_edge(h->y, h->ny, j), cell_edge(h->y, h->ny, j),
+                     cell_edge(h->y, h->ny, j + 1), cell_edge(h->y, h->ny, j + 1)};
+      if (isfinite(v)) {
+        plcol1(0.5 + 0.5 * v / vmax);
+      } else {
+        plscol0(14, 190, 190, 190);
+        plcol0(14);
+      }
+      plfill(4, cx, cy);
+      char label[32];
+      if (isfinite(v))
+        snprintf(label, sizeof label, h->label_format, v);
+      else
+        snprintf(label, sizeof label, "failed");
+      plcol0(15);
+      plptex(h->x[i], h->y[j], 1, 0, 0.5, label);
+    }
+  }
+  plcol0(15);
+  plschr(0, 0.9);
+  plbox(h->log_x ? "bcnstl" : "bcnst", 0, 0, "bcnstv", 0, 0);
+  pllab(h->xlabel, h->ylabel, h->title);
+  return plot_end(path, tmp, err);
+}
+
+int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int columns, int width,
+                  int height, lp_error *err) {
+  char tmp[4200];
+  if (plot_begin(path, tmp, sizeof tmp, width, height, err) != LP_OK)
+    return err->code;
+  int rows = (int)((npanels + (size_t)columns - 1) / (size_t)columns);
+  plssub(columns, rows);
+  plinit();
+  for (size_t i = 0; i < npanels; i++)
+    draw_panel(&panels[i], columns >= 3 ? 0.65 : columns == 2 ? 0.8 : 0.9);
+  return plot_end(path, tmp, err);
 }

@@ -36,4 +36,16 @@ typedef struct lp_panel {
 int lp_plot_write(const char *path, const lp_panel *panels, size_t npanels, int columns, int width,
                   int height, lp_error *err);
 
+/* A map of values over a grid (x centres nx, y centres ny, v row-major ny x
+ * nx), cells coloured on a diverging scale about zero and labelled with their
+ * value; NaN cells are grey and labelled "failed". log_x: x given as log10. */
+typedef struct lp_heatmap {
+  const char *title, *xlabel, *ylabel;
+  const double *x, *y, *v;
+  size_t nx, ny;
+  int log_x;
+  const char *label_format; /* printf format of the cell labels, e.g. "%+.1f" */
+} lp_heatmap;
+int lp_plot_heatmap(const char *path, const lp_heatmap *h, int width, int height, lp_error *err);
+
 #endif
