@@ -31,8 +31,8 @@ lp="$root/build/release/app/lp"
   echo "|---|---|---|---|---|---|---|---|"
   echo "$line" | sed -E 's/TALLY runs=([0-9]+) completed=([0-9]+) bad_input=([0-9]+) failed=([0-9]+) wound=([0-9]+) arrested=([0-9]+) max_wall=([0-9.]+) geometry_residual=(.*)/| \1 | \2 | \3 | \4 | \5 | \6 | \7 | \8 |/'
   echo
-  if [ -x "$root/build/asan/tests/multibody/test_random_multibody" ]; then
-    line=$("$root/build/asan/tests/multibody/test_random_multibody" 50 | grep TALLY || true)
+  if [ -x "$root/build/asan/tests/test_random_multibody" ]; then
+    line=$("$root/build/asan/tests/test_random_multibody" 200 99 | grep TALLY || true)
     echo "Multibody chain (small N): $line"
     echo
   fi

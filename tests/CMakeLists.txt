@@ -133,6 +133,10 @@ lp_cli_case(sweep.bad_vary 2 "--vary rod.mu: expected start:stop:count" -- sweep
 lp_cli_case(sweep.unknown_vary_key 2 "--vary rod.colour: unknown key" -- sweep --vary rod.colour=1,2 --out s.csv)
 lp_cli_case(sweep.bad_shard 2 "--shard '3/2': expected K/N" -- sweep --vary rod.mu=0.1,0.2 --shard 3/2 --out s.csv)
 lp_test(test_random_reduced)
+lp_test(test_random_multibody)
+target_link_libraries(test_random_multibody PRIVATE lp_multibody)
+add_test(NAME robust.random_multibody_50 COMMAND test_random_multibody 50)
+set_tests_properties(robust.random_multibody_50 PROPERTIES LABELS multibody)
 add_test(NAME robust.random_reduced_2000 COMMAND test_random_reduced 2000)
 # Output faults: full disk, read-only file system, SIGTERM in a sweep (root: tmpfs mounts).
 foreach(case disk_full read_only sweep_sigterm)
