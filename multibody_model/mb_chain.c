@@ -49,7 +49,7 @@ int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err) {
   if (lp_mb_geometry_from(sc, &s->geo, err) != LP_OK)
     return err->code;
   const int n = s->n = s->geo.n;
-  double (*pts)[3] = malloc(sizeof(double[3]) * (size_t)(n + 1));
+  double(*pts)[3] = malloc(sizeof(double[3]) * (size_t)(n + 1));
   s->seg = calloc((size_t)n, sizeof *s->seg);
   s->seg_geom = calloc((size_t)n, sizeof *s->seg_geom);
   s->cap_geom = calloc((size_t)n, sizeof *s->cap_geom);
@@ -63,8 +63,7 @@ int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err) {
   s->contact_cap = 4 * n + 16;
   s->contacts = calloc((size_t)s->contact_cap, sizeof *s->contacts);
   if (!pts || !s->seg || !s->seg_geom || !s->cap_geom || !s->joint || !s->jfb || !s->joint_total ||
-      !s->normal_prev || !s->slip_prev || !s->contact_count || !s->contact_point ||
-      !s->contacts) {
+      !s->normal_prev || !s->slip_prev || !s->contact_count || !s->contact_point || !s->contacts) {
     free(pts);
     return lp_fail(err, LP_SIM_FAILED, "multibody model failed at t = 0 s: out of memory");
   }

@@ -72,9 +72,8 @@ static void friction_dir(const double axis[3], const double nrm[3], double out[3
 /* One contact joint between segment seg and the rod (b2 = 0) or another
  * segment. p: the application point; axis: the string's direction there.
  * approx1: mu is a coefficient (dContactApprox1); else a force bound in N. */
-static int add_contact(mb_sim *s, const dContactGeom *cg, const double p[3],
-                       const double axis[3], int seg, int other, dBodyID b2, double mu,
-                       int approx1, lp_error *err) {
+static int add_contact(mb_sim *s, const dContactGeom *cg, const double p[3], const double axis[3],
+                       int seg, int other, dBodyID b2, double mu, int approx1, lp_error *err) {
   if (s->ncontacts >= s->contact_cap)
     return lp_fail(err, LP_SIM_FAILED, "more than %d contacts", s->contact_cap);
   const lp_multibody_config *c = &s->cfg;
@@ -218,9 +217,9 @@ int mb_collide(mb_sim *s, lp_error *err) {
         if (c->friction == LP_MB_FRICTION_APPROX1)
           cap = s->slip_prev[i] < c->static_speed ? mu_s : mu_k;
         else
-          cap = lp_mb_friction_cap(s->normal_prev[i], s->slip_prev[i], mu_k, mu_s,
-                                   c->static_speed) /
-                nc;
+          cap =
+              lp_mb_friction_cap(s->normal_prev[i], s->slip_prev[i], mu_k, mu_s, c->static_speed) /
+              nc;
         double p[3];
         if (at_joint) { /* the end cap's centre: the joint, on the string's axis */
           for (int d = 0; d < 3; d++)

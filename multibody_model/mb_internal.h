@@ -110,9 +110,9 @@ typedef struct mb_sim {
   mb_contact *contacts;
   int ncontacts, contact_cap;
   /* lagged Coulomb bookkeeping, per segment */
-  double *normal_prev; /* normal force on the segment from the rod, last step */
-  double *slip_prev;   /* slip speed at its rod contact, last step */
-  int *contact_count;  /* rod contacts of the segment this step */
+  double *normal_prev;   /* normal force on the segment from the rod, last step */
+  double *slip_prev;     /* slip speed at its rod contact, last step */
+  int *contact_count;    /* rod contacts of the segment this step */
   double *contact_point; /* 3 per segment: first rod contact's point, segment frame */
   /* per-step figures */
   double max_depth;     /* deepest rod contact this step */

@@ -135,8 +135,8 @@ void mb_observe(const mb_sim *s, double theta_near, mb_obs *o) {
     int np = 0;
     int cap = last - first + 4;
     double stack_pts[64][2];
-    double (*poly)[2] = cap <= 64 ? stack_pts : NULL;
-    double (*heap)[2] = NULL;
+    double(*poly)[2] = cap <= 64 ? stack_pts : NULL;
+    double(*heap)[2] = NULL;
     if (!poly) {
       heap = malloc(sizeof(double[2]) * (size_t)cap);
       poly = heap;

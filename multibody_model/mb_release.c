@@ -88,7 +88,7 @@ int lp_mb_release_points(const lp_scenario *sc, const lp_mb_geometry *g, double 
   ck[0] = rj * cos(ang);
   ck[1] = rj * sin(ang);
   ck[2] = g->helix_pitch * ((K - off) * D) / (2 * M_PI);
-  double along = ck[0] * d[0] + ck[1] * d[1]; /* C_K . d */
+  double along = ck[0] * d[0] + ck[1] * d[1];          /* C_K . d */
   int nf = (int)lround((sc->free_length - along) / s); /* bob . d = along + nf s ~ L */
   if (nf < 1)
     nf = 1;

@@ -74,8 +74,7 @@ int mb_step(mb_sim *s, double t, lp_error *err) {
     apply_warm_start(s);
     mb_contacts_warm_start(s);
   }
-  int ok = c->solver == LP_MB_STEP ? dWorldStep(s->world, c->dt)
-                                   : dWorldQuickStep(s->world, c->dt);
+  int ok = c->solver == LP_MB_STEP ? dWorldStep(s->world, c->dt) : dWorldQuickStep(s->world, c->dt);
   if (!ok)
     return lp_fail(err, LP_SIM_FAILED,
                    "multibody model failed at t = %.9g s: the ODE step could not allocate its "

@@ -10,9 +10,8 @@
 
 #include "mb_internal.h"
 
-static const char *const extra_columns[] = {"energy",         "friction_work", "stretch",
-                                            "rod_contacts",   "max_penetration",
-                                            "tension_light"};
+static const char *const extra_columns[] = {"energy",       "friction_work",   "stretch",
+                                            "rod_contacts", "max_penetration", "tension_light"};
 #define NEXTRA (sizeof extra_columns / sizeof extra_columns[0])
 
 /* The heavy bob counts as falling once it moves down faster than this, and
@@ -112,8 +111,7 @@ int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, 
   lp_summary_init(sum, "multibody");
   snprintf(sum->variant, sizeof sum->variant, "%s%s, N = %d, dt = %.3g s",
            c->solver == LP_MB_STEP ? "dWorldStep" : "QuickStep",
-           c->solver == LP_MB_STEP ? "" : (c->warm_start ? " warm" : " cold"), c->segments,
-           c->dt);
+           c->solver == LP_MB_STEP ? "" : (c->warm_start ? " warm" : " cold"), c->segments, c->dt);
   sum->t_end = sc->t_end;
   pthread_once(&ode_once, ode_init);
   if (!ode_init_ok || !dAllocateODEDataForThread(dAllocateMaskAll)) {
@@ -122,7 +120,8 @@ int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, 
     return lp_fail(err, LP_SIM_FAILED, "multibody model failed at t = 0 s: ODE did not initialise");
   }
   long messages0 = ode_messages;
-  dRandSetSeed(1); /* QuickStep's row reordering: reproducible runs */
+  if (c->solver == LP_MB_QUICKSTEP)
+    dRandSetSeed(1); /* QuickStep's row reordering (ODE-global): reproducible runs */
 
   mb_sim s;
   int rc = mb_sim_create(&s, sc, err);
@@ -181,8 +180,8 @@ int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, 
         sum->wound_time = t;
         snprintf(sum->status, sizeof sum->status, "wound");
         snprintf(sum->status_detail, sizeof sum->status_detail,
-                 "the light bob reached the rod (free length %.3g m) at t = %.6f s",
-                 o.free_length, t);
+                 "the light bob reached the rod (free length %.3g m) at t = %.6f s", o.free_length,
+                 t);
         break;
       }
     }

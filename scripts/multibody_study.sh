@@ -5,14 +5,14 @@
 # looping runs at the report's four mass ratios, and the cost per step.
 # Writes results/multibody/study_tables.md (and the raw rows beside it).
 #   scripts/multibody_study.sh [BUILD_DIR] [section...]
-# Sections: candidates seglen timestep converge looping cost defaults (all by
-# default). One simulation at a time (one core); the whole study takes about
-# 70 minutes on one core.
+# Sections: candidates seglen timestep converge looping cost defaults mode3d
+# (all by default). One simulation at a time (one core); the whole study takes about
+# 90 minutes on one core.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build-mb}
 shift || true
-sections=${*:-candidates seglen timestep converge looping cost defaults}
+sections=${*:-candidates seglen timestep converge looping cost defaults mode3d}
 study=$build/tests/multibody/mb_study
 out=$here/results/multibody
 mkdir -p "$out"
@@ -23,8 +23,8 @@ case_header() {
   echo "|---|---|---|---|---|---|---|---|---|---|"
 }
 loop_header() {
-  echo "| M/m | status | arrest time (s) | arrest drop (m) | final drop (m) | final - arrest (m) | max wrap (rad) | min free length (m) | max drop (m) | steps | wall (s) |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| M/m | status | arrest time (s) | arrest drop (m) | final drop (m) | final - arrest (m) | max wrap (rad) | min free length (m) | max drop (m) | steps | wall (s) | wrap past 2 pi at (s) |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 }
 # run_cases TITLE CASES... -- SETS...
 run_cases() {
@@ -86,8 +86,8 @@ for section in $sections; do
       echo "only for dt below about rg sqrt(2 lambda / T) / 2 (rg the segments' radius of"
       echo "gyration, T the tension); rotary_inertia_scale k raises rg to s sqrt(k / 12)."
       echo
-      echo "| rotary_inertia_scale | dt (s) | status | arrest time (s) | arrest drop (m) | final drop (m) | final - arrest (m) | max wrap (rad) | min free length (m) | max drop (m) | steps | wall (s) |"
-      echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+      echo "| rotary_inertia_scale | dt (s) | status | arrest time (s) | arrest drop (m) | final drop (m) | final - arrest (m) | max wrap (rad) | min free length (m) | max drop (m) | steps | wall (s) | wrap past 2 pi at (s) |"
+      echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
       for cfg in "1 2e-5" "1 4e-5" "10 8e-5" "30 7e-5" "100 1.25e-4"; do
         set -- $cfg
         row=$("$study" loop 7.88 multibody.rotary_inertia_scale=$1 multibody.dt=$2 2>&1 | tail -1 | sed 's/^| 7.88 |//')
@@ -117,6 +117,12 @@ for section in $sections; do
         row=$("$study" loop $1 --out "$out/looping_$1.csv" multibody.dt=$2 2>&1 | tail -1 | sed "s/^| $1 |//")
         echo "| $1, $2 |$row"
       done
+      echo
+      echo "M/m = 7.88 does not wind a full turn within the default t_end = 0.4 s; run on to 0.5 s:"
+      echo
+      loop_header | sed 's/^| M\/m |/| M\/m, dt |/'
+      row=$("$study" loop 7.88 run.t_end=0.5 2>&1 | tail -1 | sed "s/^| 7.88 |//")
+      echo "| 7.88, 4e-5, t_end 0.5 s |$row"
       row=$("$study" loop 29.03 2>&1 | tail -2 | tr '\n' ' ')
       echo
       echo "M/m = 29.03 at the default dt: $row"
@@ -129,6 +135,11 @@ for section in $sections; do
       for n in 50 100 200 400; do
         "$study" cost $n 2>&1 | tail -1
       done
+      ;;
+    mode3d)
+      echo "### The 3D mode (multibody.planar = false: the string may leave the plane and"
+      echo "spiral along the rod, segment self-collision on)"
+      run_cases "capstan cases, N = 120, 3D" capstan_pi capstan_3pi -- multibody.segments=120 multibody.planar=false
       ;;
     defaults)
       echo "### The analytic cases with the default configuration"

@@ -24,8 +24,7 @@ int mbc_scenario(lp_scenario *sc, const char *const *a, int na, const mbc_config
   return lp_builder_finish(&bld, sc, err);
 }
 
-int mbc_fit_quadratic(const lp_traj *tr, const char *column, double t1, double t2,
-                      double c[3]) {
+int mbc_fit_quadratic(const lp_traj *tr, const char *column, double t1, double t2, double c[3]) {
   int ct = lp_traj_column(tr, "t"), cy = lp_traj_column(tr, column);
   if (ct < 0 || cy < 0)
     return 0;
@@ -78,7 +77,8 @@ double mbc_period(const lp_traj *tr, const char *column, double level, int *cros
   int k = 0;
   double first = 0, last = 0;
   for (size_t i = 1; ct >= 0 && cy >= 0 && i < tr->nrows; i++) {
-    double y0 = lp_traj_at(tr, i - 1, (size_t)cy) - level, y1 = lp_traj_at(tr, i, (size_t)cy) - level;
+    double y0 = lp_traj_at(tr, i - 1, (size_t)cy) - level,
+           y1 = lp_traj_at(tr, i, (size_t)cy) - level;
     if ((y0 < 0) != (y1 < 0)) {
       double t0 = lp_traj_at(tr, i - 1, (size_t)ct), t1 = lp_traj_at(tr, i, (size_t)ct);
       double tc = t0 + (t1 - t0) * (-y0) / (y1 - y0);
@@ -201,8 +201,8 @@ int mbc_atwood(const mbc_config *cfg, mbc_result *r) {
                         "run.t_end=0.1"};
   snprintf(r->note, sizeof r->note,
            "g (M - m)/(M + m), M/m = 7.88, wrap pi, mu = 0; fit of heavy_y over 0.02-0.1 s");
-  return accel_case(cfg, sets, (int)(sizeof sets / sizeof sets[0]),
-                    G_STD * (M - m) / (M + m), 0.02, 0.1, r);
+  return accel_case(cfg, sets, (int)(sizeof sets / sizeof sets[0]), G_STD * (M - m) / (M + m), 0.02,
+                    0.1, r);
 }
 
 int mbc_capstan(const mbc_config *cfg, int turns_extra, mbc_result *r) {
@@ -212,9 +212,10 @@ int mbc_capstan(const mbc_config *cfg, int turns_extra, mbc_result *r) {
   const double sigma = turns_extra ? 3 * M_PI : M_PI;
   char mass[64];
   snprintf(mass, sizeof mass, "bobs.M=%.17g", M);
-  const char *sets[] = {DRAPE_SETS, turns_extra ? "release.theta0=6.283185307179586"
-                                                : "release.theta0=0",
-                        "rod.mu=0.257", "rod.mu_static=0.257", mass, "run.t_end=0.12"};
+  const char *sets[] = {
+      DRAPE_SETS,     turns_extra ? "release.theta0=6.283185307179586" : "release.theta0=0",
+      "rod.mu=0.257", "rod.mu_static=0.257",
+      mass,           "run.t_end=0.12"};
   snprintf(r->note, sizeof r->note,
            "g (M - m e^{mu sigma})/(M + m e^{mu sigma}), mu = 0.257, sigma = %s, M/m = %.3g; "
            "fit of heavy_y over 0.03-0.12 s",
@@ -228,8 +229,8 @@ static int hold_case(const mbc_config *cfg, double factor, mbc_result *r) {
   const double mu_s = 0.3, m = LIGHT_MASS, e = exp(mu_s * M_PI);
   char mass[64];
   snprintf(mass, sizeof mass, "bobs.M=%.17g", factor * e * m);
-  const char *sets[] = {DRAPE_SETS, "release.theta0=0", "rod.mu=0.257", "rod.mu_static=0.3", mass,
-                        "run.t_end=0.5"};
+  const char *sets[] = {DRAPE_SETS, "release.theta0=0", "rod.mu=0.257", "rod.mu_static=0.3",
+                        mass,       "run.t_end=0.5"};
   lp_scenario sc;
   lp_error err;
   if (mbc_scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg, &err) != LP_OK) {
@@ -303,8 +304,14 @@ int mbc_pendulum(const mbc_config *cfg, mbc_result *r) {
    * the foot of the perpendicular from the rod axis: the joint at (rc, 0)
    * lies rc sin(amp) before it along the line d = (-sin amp, -cos amp). */
   snprintf(free_len, sizeof free_len, "release.free_length=%.17g", L - s * sin(amp));
-  const char *sets[] = {slen, free_len, mass, th, "multibody.heavy_fixed=true",
-                        "multibody.segments=59", "multibody.dt=2.5e-4", "run.t_end=1.2",
+  const char *sets[] = {slen,
+                        free_len,
+                        mass,
+                        th,
+                        "multibody.heavy_fixed=true",
+                        "multibody.segments=59",
+                        "multibody.dt=2.5e-4",
+                        "run.t_end=1.2",
                         "run.output_dt=0.001"};
   lp_scenario sc;
   lp_error err;
@@ -338,10 +345,17 @@ int mbc_energy(const mbc_config *cfg, mbc_result *r) {
    * of any string (the study records that variant too). Drift of the total
    * energy over 1 s relative to the swing's energy m g L (1 - cos 0.5). */
   const double amp = 0.5, L = 0.3;
-  const char *sets[] = {"string.length=0.35", "release.free_length=0.3", "string.mass=2.09e-4",
-                        "release.theta0=0.5", "rod.mu=0", "rod.mu_static=0",
-                        "multibody.heavy_fixed=true", "multibody.segments=60",
-                        "multibody.dt=2.5e-4", "run.t_end=1.0", "run.output_dt=0.001"};
+  const char *sets[] = {"string.length=0.35",
+                        "release.free_length=0.3",
+                        "string.mass=2.09e-4",
+                        "release.theta0=0.5",
+                        "rod.mu=0",
+                        "rod.mu_static=0",
+                        "multibody.heavy_fixed=true",
+                        "multibody.segments=60",
+                        "multibody.dt=2.5e-4",
+                        "run.t_end=1.0",
+                        "run.output_dt=0.001"};
   lp_scenario sc;
   lp_error err;
   if (mbc_scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg, &err) != LP_OK) {
@@ -378,10 +392,16 @@ int mbc_energy(const mbc_config *cfg, mbc_result *r) {
 /* The literal variant: rod contact off (the drape collapses, see above). */
 int mbc_energy_no_rod(const mbc_config *cfg, mbc_result *r) {
   begin(r, "energy_drift_no_rod", 0.01);
-  const char *sets[] = {"string.length=0.32", "release.free_length=0.3",
-                        "release.theta0=-1.5707963267948966", "rod.mu=0", "rod.mu_static=0",
-                        "multibody.rod_contact=false", "multibody.heavy_fixed=true",
-                        "multibody.segments=60", "multibody.dt=2.5e-4", "run.t_end=1.0",
+  const char *sets[] = {"string.length=0.32",
+                        "release.free_length=0.3",
+                        "release.theta0=-1.5707963267948966",
+                        "rod.mu=0",
+                        "rod.mu_static=0",
+                        "multibody.rod_contact=false",
+                        "multibody.heavy_fixed=true",
+                        "multibody.segments=60",
+                        "multibody.dt=2.5e-4",
+                        "run.t_end=1.0",
                         "run.output_dt=0.001"};
   lp_scenario sc;
   lp_error err;

@@ -14,11 +14,11 @@ typedef struct mbc_result {
   char name[48];
   double expected; /* from mechanics */
   double measured;
-  double error;    /* relative |measured/expected - 1|, or absolute where noted */
-  double tol;      /* the validation bound */
+  double error; /* relative |measured/expected - 1|, or absolute where noted */
+  double tol;   /* the validation bound */
   int pass;
-  int rc;          /* the run's exit code */
-  double wall;     /* s, all runs of the case */
+  int rc;      /* the run's exit code */
+  double wall; /* s, all runs of the case */
   long steps;
   int segments;
   double dt;
@@ -33,13 +33,11 @@ typedef struct mbc_config {
 
 /* Builds a scenario: experiment base, then a (case), then b (configuration).
  * Returns 2 with err set on a rejected value. */
-int mbc_scenario(lp_scenario *sc, const char *const *a, int na, const mbc_config *b,
-                 lp_error *err);
+int mbc_scenario(lp_scenario *sc, const char *const *a, int na, const mbc_config *b, lp_error *err);
 
 /* Least-squares quadratic y = c0 + c1 t + c2 t^2 through the trajectory's
  * column over t in [t1, t2]; returns the number of points (0: too few). */
-int mbc_fit_quadratic(const lp_traj *tr, const char *column, double t1, double t2,
-                      double c[3]);
+int mbc_fit_quadratic(const lp_traj *tr, const char *column, double t1, double t2, double c[3]);
 
 /* Period of a column's oscillation about `level`: twice the mean interval
  * between its crossings of it (both ways, linear interpolation between
@@ -58,8 +56,8 @@ double mbc_capstan_accel(double M, double m, double mu, double sigma, double g);
 /* The cases. Each fills r and returns r->pass. */
 int mbc_atwood(const mbc_config *cfg, mbc_result *r);
 int mbc_capstan(const mbc_config *cfg, int turns_extra, mbc_result *r); /* wrap pi (+2 pi) */
-int mbc_hold(const mbc_config *cfg, mbc_result *r);  /* M/m = 0.95 e^{mu_s pi}: holds */
-int mbc_slip(const mbc_config *cfg, mbc_result *r);  /* M/m = 1.1 e^{mu_s pi}: slips */
+int mbc_hold(const mbc_config *cfg, mbc_result *r); /* M/m = 0.95 e^{mu_s pi}: holds */
+int mbc_slip(const mbc_config *cfg, mbc_result *r); /* M/m = 1.1 e^{mu_s pi}: slips */
 int mbc_pendulum(const mbc_config *cfg, mbc_result *r);
 int mbc_energy(const mbc_config *cfg, mbc_result *r);
 int mbc_energy_no_rod(const mbc_config *cfg, mbc_result *r);

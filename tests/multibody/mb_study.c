@@ -7,6 +7,7 @@
  *   mb_study loop RATIO [--out FILE] [section.key=value]...
  *   mb_study cost N [section.key=value]...      (per-step cost, looping geometry)
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -68,8 +69,8 @@ int main(int argc, char **argv) {
   }
   mbc_config cfg = {(const char *const *)argv + first, argc - first};
   if (strcmp(cmd, "cases") == 0) {
-    const char *names[] = {"atwood", "capstan_pi", "capstan_3pi", "hold", "slip", "pendulum",
-                           "energy"};
+    const char *names[] = {"atwood", "capstan_pi", "capstan_3pi", "hold",
+                           "slip",   "pendulum",   "energy"};
     int bad = 0;
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
       bad |= one_case(names[i], &cfg);
@@ -82,15 +83,26 @@ int main(int argc, char **argv) {
     lp_error err;
     lp_traj tr = {0};
     lp_error_clear(&err);
-    int rc = mbc_looping(&cfg, atof(arg), &sum, out ? &tr : NULL, &err);
+    int rc = mbc_looping(&cfg, atof(arg), &sum, &tr, &err);
+    /* When the wrap first passes 2 pi (the light bob has wound the string
+     * once round the rod), from the trajectory. */
+    double t2pi = -1;
+    int cw = lp_traj_column(&tr, "wrap_angle");
+    for (size_t i = 0; cw >= 0 && i < tr.nrows; i++)
+      if (lp_traj_at(&tr, i, (size_t)cw) > 2 * M_PI) {
+        t2pi = lp_traj_at(&tr, i, 0);
+        break;
+      }
     double drift = 0;
+    char t2pi_text[32];
     for (size_t i = 0; i < sum.nextra; i++)
       if (strcmp(sum.extra[i].name, "drift_after_arrest") == 0)
         drift = sum.extra[i].value;
-    printf("| %s | %s | %.4f | %.4f | %.4f | %.4f | %.3f | %.4f | %.4f | %ld | %.1f |\n", arg,
+    printf("| %s | %s | %.4f | %.4f | %.4f | %.4f | %.3f | %.4f | %.4f | %ld | %.1f | %s |\n", arg,
            rc ? "FAILED" : sum.status, sum.arrested ? sum.arrest_time : -1,
            sum.arrested ? sum.arrest_drop : -1, sum.final_drop, drift, sum.max_wrap,
-           sum.min_free_length, sum.max_drop, sum.steps, sum.wall_seconds);
+           sum.min_free_length, sum.max_drop, sum.steps, sum.wall_seconds,
+           t2pi >= 0 ? (snprintf(t2pi_text, sizeof t2pi_text, "%.3f", t2pi), t2pi_text) : "-");
     if (rc)
       fprintf(stderr, "loop %s: %s\n", arg, err.msg);
     if (out && rc == LP_OK)

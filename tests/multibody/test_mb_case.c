@@ -40,8 +40,8 @@ int main(int argc, char **argv) {
     /* N against 2N at an affordable size: the capstan drape (wrap pi,
      * mu = 0.257, 0.3 m string) over 0.06 s. */
     static const char *const base[] = {"string.length=0.3", "release.free_length=0.2",
-                                       "string.mass=2e-5", "release.theta0=0",
-                                       "run.t_end=0.06", "multibody.segments=120"};
+                                       "string.mass=2e-5",  "release.theta0=0",
+                                       "run.t_end=0.06",    "multibody.segments=120"};
     mbc_convergence(&cfg, base, 6, 'N', 0.01, &r);
   } else {
     fprintf(stderr, "test_mb_case: unknown case %s\n", name);
@@ -49,7 +49,7 @@ int main(int argc, char **argv) {
   }
   printf("%s %s: expected %.8g, measured %.8g, error %.4g (bound %.4g); N = %d, dt = %g s, "
          "%ld steps, %.2f s wall\n  %s\n",
-         r.pass ? "ok  " : "FAIL", r.name, r.expected, r.measured, r.error, r.tol, r.segments,
-         r.dt, r.steps, r.wall, r.note);
+         r.pass ? "ok  " : "FAIL", r.name, r.expected, r.measured, r.error, r.tol, r.segments, r.dt,
+         r.steps, r.wall, r.note);
   return r.pass ? 0 : 1;
 }

@@ -85,8 +85,8 @@ static void check_drape(double theta0, int n, const char *contact) {
   double foot = p[n][0] * d[0] + p[n][1] * d[1];
   printf("%-8s theta0 %+.4f N %3d: |len - s| %.2g, min axis distance - rc %.2g, touching %d "
          "(>= %d), turning - sigma0 %.2g, free length %.6g (L %.6g), heavy side %.6g\n",
-         contact, theta0, n, worst_len, min_dist - rc, touching, expect_touch, turn - sigma0,
-         foot, sc.free_length, heavy);
+         contact, theta0, n, worst_len, min_dist - rc, touching, expect_touch, turn - sigma0, foot,
+         sc.free_length, heavy);
   CHECK(worst_len < 1e-12 * (1 + s), "segment lengths differ from s by %g", worst_len);
   CHECK(min_dist > rc - 1e-12, "the drape penetrates the rod by %g m", rc - min_dist);
   CHECK(touching >= expect_touch, "only %d of >= %d wrapped %s touch the rod", touching,
@@ -95,8 +95,7 @@ static void check_drape(double theta0, int n, const char *contact) {
   CHECK(fabs(cross) < 1e-12, "the free side leaves off the direction d by %g", cross);
   CHECK(fabs(foot - sc.free_length) <= 0.5 * s + 1e-12, "free length %g, L %g (s/2 = %g)", foot,
         sc.free_length, 0.5 * s);
-  CHECK(fabs(p[0][0] + rc) < 1e-12, "heavy bob at x %g, not below the rod's side -%g", p[0][0],
-        rc);
+  CHECK(fabs(p[0][0] + rc) < 1e-12, "heavy bob at x %g, not below the rod's side -%g", p[0][0], rc);
   /* The string's length is conserved: heavy side + wrap + free side. */
   free(p);
 }
