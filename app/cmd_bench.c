@@ -260,7 +260,10 @@ static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
   return LP_OK;
 }
 
-/* Multibody cost per step against N, and the default looping run whole. */
+/* Multibody cost per ODE step against N, and the default looping run whole.
+ * The size table uses a 0.3 m string (free length 0.2 m, the same linear
+ * density): a chain must have segments short enough to wrap the 0.3 mm rod,
+ * and the 0.67 m string needs N >= 97 for that, which would leave N = 50 out. */
 static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   static const int sizes[] = {50, 100, 200, 400};
   int nsizes = quick ? 2 : 4;
@@ -271,15 +274,20 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   lp_scenario base;
   lp_scenario_default_experiment(&base);
   lp_reduced_resolve(&base.reduced);
+  base.t_end = 0.4; /* the looping runs of results/multibody: past the arrest at every ratio */
+  const double short_length = 0.3, short_free = 0.2;
   double sim = quick ? 0.005 : 0.02;
   struct {
     int n, ok;
     double wall, per_step, per_segment_step, realtime;
-    long steps;
+    long steps, ode_steps;
     char note[200];
   } r[4];
   for (int k = 0; k < nsizes; k++) {
     lp_scenario sc = base;
+    sc.string_mass = base.string_mass * short_length / base.string_length;
+    sc.string_length = short_length;
+    sc.free_length = short_free;
     sc.multibody.segments = sizes[k];
     sc.t_end = sim;
     lp_run_summary sum;
@@ -291,7 +299,8 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
     r[k].n = sizes[k];
     r[k].ok = rc == LP_OK;
     r[k].steps = sum.steps;
-    r[k].per_step = sum.steps ? r[k].wall / (double)sum.steps : NAN;
+    r[k].ode_steps = (long)lp_summary_get(&sum, "ode_steps", (double)sum.steps);
+    r[k].per_step = r[k].ode_steps ? r[k].wall / (double)r[k].ode_steps : NAN;
     r[k].per_segment_step = r[k].per_step / sizes[k];
     r[k].realtime = sum.t_stop / r[k].wall;
     snprintf(r[k].note, sizeof r[k].note, "%.190s", rc ? e.msg : "");
@@ -308,21 +317,33 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   FILE *o = f.fp;
   fprintf(o,
           "# Multibody speed\n\nRegenerate with `lp bench multibody` (Release build). Machine: "
-          "%s. One core. The experiment's scenario with the defaults (dt = %g s, solver %s), "
-          "%g s simulated per size.\n\n| N | steps | wall (s) | per step (ms) | per "
-          "segment-step (us) | real-time factor | note |\n|---|---|---|---|---|---|---|\n",
+          "%s. One core. The experiment's scenario with the defaults (dt = %g s, solver %s, "
+          "auto-substepping %s) on a %g m string (free length %g m, same linear density), %g s "
+          "simulated per size. A step is one dWorld step (substeps counted).\n\n| N | output "
+          "steps | ODE steps | wall (s) | per ODE step (ms) | per segment-step (us) | real-time "
+          "factor | note |\n|---|---|---|---|---|---|---|---|\n",
           mach, base.multibody.dt,
-          base.multibody.solver == LP_MB_STEP ? "dWorldStep" : "dWorldQuickStep", sim);
+          base.multibody.solver == LP_MB_STEP ? "dWorldStep" : "dWorldQuickStep",
+          base.multibody.auto_substep ? "on" : "off", short_length, short_free, sim);
   for (int k = 0; k < nsizes; k++)
-    fprintf(o, "| %d | %ld | %.3f | %.4f | %.3f | %.4f | %s |\n", r[k].n, r[k].steps, r[k].wall,
-            1e3 * r[k].per_step, 1e6 * r[k].per_segment_step, r[k].realtime,
-            r[k].ok ? "" : r[k].note);
+    fprintf(o, "| %d | %ld | %ld | %.3f | %.4f | %.3f | %.4f | %s |\n", r[k].n, r[k].steps,
+            r[k].ode_steps, r[k].wall, 1e3 * r[k].per_step, 1e6 * r[k].per_segment_step,
+            r[k].realtime, r[k].ok ? "" : r[k].note);
+  if (nsizes >= 2 && r[0].ok && r[nsizes - 1].ok) {
+    double ratio = r[nsizes - 1].per_step / r[0].per_step;
+    double n_ratio = (double)r[nsizes - 1].n / r[0].n;
+    fprintf(o,
+            "\nPer-step cost from N = %d to N = %d: x%.1f for x%.0f segments, an exponent of "
+            "%.2f (1 would be linear).\n",
+            r[0].n, r[nsizes - 1].n, ratio, n_ratio, log(ratio) / log(n_ratio));
+  }
   if (!quick) {
     if (full_rc == LP_OK)
       fprintf(o,
-              "\nThe default looping run (N = %d, %g s simulated): %.1f s wall, %ld steps, "
-              "drop %.4f m%s.\n",
+              "\nThe default looping run (M/m 7.88, N = %d, %g s simulated): %.1f s wall, %ld "
+              "steps (%.0f ODE steps), drop %.4f m%s.\n",
               base.multibody.segments, base.t_end, full_wall, full.steps,
+              lp_summary_get(&full, "ode_steps", (double)full.steps),
               full.arrested ? full.arrest_drop : full.final_drop,
               full.arrested ? " at arrest" : " (not arrested)");
     else

@@ -91,6 +91,8 @@ static const lp_key_def keys[] = {
      "factor on the segments' rotational inertia"},
     {"multibody", "rotary_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.rotary_inertia_scale), NULL,
      "factor on the segments' inertia about their centre (bending)"},
+    {"multibody", "auto_substep", LP_KEY_BOOL, OFF(multibody.auto_substep), NULL,
+     "split a step into substeps where the tension puts dt past the zig-zag limit"},
     {"multibody", "max_stretch", LP_KEY_DOUBLE, OFF(multibody.max_stretch), NULL,
      "fail when the joint gaps exceed this fraction of the string length"},
     {"multibody", "heavy_fixed", LP_KEY_BOOL, OFF(multibody.heavy_fixed), NULL,
@@ -187,6 +189,7 @@ static void defaults_common(lp_scenario *sc) {
   mb->contact_point = LP_MB_CONTACT_JOINT;
   mb->spin_inertia_scale = 1.0;
   mb->rotary_inertia_scale = 10.0;
+  mb->auto_substep = 1;
   mb->max_stretch = 0.002;
   mb->heavy_fixed = 0;
   mb->rod_contact = 1;

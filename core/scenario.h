@@ -64,6 +64,7 @@ typedef struct lp_multibody_config {
   lp_mb_contact_point contact_point; /* where a rod contact acts on the string */
   double spin_inertia_scale;         /* multiplies the segments' inertia about their own axis */
   double rotary_inertia_scale; /* multiplies the segments' inertia about their centre (bending) */
+  int auto_substep;            /* 1: split a step where the string's tension makes dt unstable */
   double max_stretch;          /* fail when joint gaps sum beyond this fraction of length */
   int heavy_fixed;             /* 1: the heavy bob is held (pendulum checks) */
   int rod_contact;             /* 0: no string-rod collision (energy checks) */

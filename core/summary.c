@@ -15,6 +15,13 @@ void lp_summary_init(lp_run_summary *s, const char *model) {
   s->max_wrap = -INFINITY;
 }
 
+double lp_summary_get(const lp_run_summary *s, const char *name, double fallback) {
+  for (size_t i = 0; i < s->nextra; i++)
+    if (strcmp(s->extra[i].name, name) == 0)
+      return s->extra[i].value;
+  return fallback;
+}
+
 void lp_summary_add(lp_run_summary *s, const char *name, double value, const char *unit) {
   for (size_t i = 0; i < s->nextra; i++) {
     if (strcmp(s->extra[i].name, name) == 0) {

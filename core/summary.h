@@ -45,6 +45,8 @@ typedef struct lp_run_summary {
 
 void lp_summary_init(lp_run_summary *s, const char *model);
 void lp_summary_add(lp_run_summary *s, const char *name, double value, const char *unit);
+/* The named model-specific figure, or fallback when the model did not report it. */
+double lp_summary_get(const lp_run_summary *s, const char *name, double fallback);
 /* One screen of text. */
 void lp_summary_print(const lp_run_summary *s, FILE *out);
 /* The summary as JSON (cJSON), written atomically. */

@@ -73,6 +73,13 @@ double lp_mb_friction_cap(double normal_prev, double slip_prev, double mu, doubl
  * tanh(mu turn / 2) / tan(turn / 2); mu as turn -> 0. */
 double lp_mb_polygon_mu(double mu, double turn);
 
+/* The largest stable step of the taut chain's zig-zag mode (ODE integrates
+ * the geometry explicitly): a safety fraction of sqrt(m_seg s / T), measured
+ * (study_timestep.md) at 4e-5 s for 2e-6 kg, 3.35 mm segments at 1.3 N. */
+double lp_mb_stable_dt(double seg_mass, double seg_len, double tension);
+/* Substeps that keep dt / k under the stable step (1 when the string is slack). */
+int lp_mb_substeps(double dt, double seg_mass, double seg_len, double tension);
+
 /* Closest point to p on the segment from a to b (3D). */
 void lp_mb_closest_on_segment(const double a[3], const double b[3], const double p[3],
                               double out[3]);
@@ -132,8 +139,10 @@ void mb_contacts_warm_start(mb_sim *s);
 /* After the step: lagged normals, slip speeds, friction work. */
 void mb_contacts_after_step(mb_sim *s, double dt);
 
-/* mb_step.c: one step of dt; 3 (err set) on a solver failure or blow-up. */
-int mb_step(mb_sim *s, double t, lp_error *err);
+/* mb_step.c: one step of h; 3 (err set) on a solver failure or blow-up. */
+int mb_step(mb_sim *s, double t, double h, lp_error *err);
+/* The largest joint force of the last step (the string's peak tension), N. */
+double mb_peak_tension(const mb_sim *s);
 
 /* mb_observe.c */
 typedef struct mb_obs {

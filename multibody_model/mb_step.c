@@ -57,7 +57,7 @@ static void project_planar(dBodyID b) {
   }
 }
 
-int mb_step(mb_sim *s, double t, lp_error *err) {
+int mb_step(mb_sim *s, double t, double h, lp_error *err) {
   const lp_multibody_config *c = &s->cfg;
   if (mb_collide(s, err) != LP_OK) {
     char why[sizeof err->msg];
@@ -74,7 +74,7 @@ int mb_step(mb_sim *s, double t, lp_error *err) {
     apply_warm_start(s);
     mb_contacts_warm_start(s);
   }
-  int ok = c->solver == LP_MB_STEP ? dWorldStep(s->world, c->dt) : dWorldQuickStep(s->world, c->dt);
+  int ok = c->solver == LP_MB_STEP ? dWorldStep(s->world, h) : dWorldQuickStep(s->world, h);
   if (!ok)
     return lp_fail(err, LP_SIM_FAILED,
                    "multibody model failed at t = %.9g s: the ODE step could not allocate its "
@@ -88,8 +88,8 @@ int mb_step(mb_sim *s, double t, lp_error *err) {
     if (!c->heavy_fixed)
       project_planar(s->heavy);
   }
-  mb_contacts_after_step(s, c->dt);
-  double t1 = t + c->dt;
+  mb_contacts_after_step(s, h);
+  double t1 = t + h;
   if (mb_state_nonfinite(s))
     return lp_fail(err, LP_SIM_FAILED,
                    "multibody model failed at t = %.9g s: the chain's state is not finite "
@@ -102,4 +102,24 @@ int mb_step(mb_sim *s, double t, lp_error *err) {
                    "in total, beyond max_stretch %.3g of the string length (the chain blew up)",
                    t1, st, c->max_stretch);
   return LP_OK;
+}
+
+double mb_peak_tension(const mb_sim *s) {
+  double peak = 0;
+  for (int k = 0; k <= s->n; k++) {
+    const dReal *f = s->jfb[k].f1;
+    peak = fmax(peak, sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
+  }
+  return peak;
+}
+
+/* 0.5 sqrt(m s / T): the measured limit is 0.56 of it (4e-5 s at 1.3 N for
+ * the default chain, 1.5e-5 s at ~7 N); the rest is margin. */
+double lp_mb_stable_dt(double seg_mass, double seg_len, double tension) {
+  return 0.5 * sqrt(seg_mass * seg_len / fmax(tension, 1e-12));
+}
+
+int lp_mb_substeps(double dt, double seg_mass, double seg_len, double tension) {
+  double k = ceil(dt / lp_mb_stable_dt(seg_mass, seg_len, tension) - 1e-9);
+  return k < 1 ? 1 : k > 256 ? 256 : (int)k;
 }

@@ -127,7 +127,8 @@ int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, 
   int rc = mb_sim_create(&s, sc, err);
   tracker tk = {sum, 0, 0, 0, 0, 0, 0};
   double t = 0, e0 = 0, theta = sc->theta0;
-  long steps = 0;
+  long steps = 0, ode_steps = 0;
+  int max_substeps = 1;
   mb_obs o;
   memset(&o, 0, sizeof o);
   if (rc != LP_OK)
@@ -147,8 +148,18 @@ int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, 
   long k_out = 1;
   double prev_vy = o.heavy_vy, prev_y = o.heavy_y;
   for (long i = 1; i <= nsteps; i++) {
-    if ((rc = mb_step(&s, t, err)) != LP_OK)
-      goto done;
+    /* The tension of the last step (with a quarter's margin for its rise)
+     * decides whether this step must be split to stay stable. */
+    int k = c->auto_substep
+                ? lp_mb_substeps(c->dt, s.geo.seg_mass, s.geo.seg_len, 1.25 * mb_peak_tension(&s))
+                : 1;
+    max_substeps = k > max_substeps ? k : max_substeps;
+    for (int j = 0; j < k; j++) {
+      double tj = (double)(i - 1) * c->dt + j * (c->dt / k);
+      if ((rc = mb_step(&s, tj, c->dt / k, err)) != LP_OK)
+        goto done;
+      ode_steps++;
+    }
     steps = i;
     t = (double)i * c->dt;
     const dReal *hv = dBodyGetLinearVel(s.heavy);
@@ -190,6 +201,8 @@ int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, 
 done:
   sum->steps = steps;
   sum->t_stop = t;
+  lp_summary_add(sum, "ode_steps", (double)ode_steps, "");
+  lp_summary_add(sum, "max_substeps", max_substeps, "");
   if (s.world) {
     const dReal *hp = dBodyGetPosition(s.heavy);
     const dReal *hv = dBodyGetLinearVel(s.heavy);

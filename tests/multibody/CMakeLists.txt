@@ -66,10 +66,12 @@ add_test(NAME multibody.input.chain_cannot_wrap
                  --absent t.csv -- multibody --set multibody.segments=40 --out t.csv)
 
 # A blown-up chain: exit 3 naming the simulated time, nothing written. dt far
-# above the string's zig-zag stability limit (see results/multibody/).
+# above the string's zig-zag stability limit (see results/multibody/), with
+# the auto-substepping that would otherwise rescue it off.
 add_test(NAME multibody.sim.blowup_exit3
          COMMAND ${CLI_CASE} ${LP} 3 "multibody model failed at t = 0\\.[0-9]+ s: .*blew up"
                  --absent t.csv -- multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1
+                 --set multibody.auto_substep=false
                  --out t.csv)
 
 # The CLI writes DESIGN.md's columns, then the extras, and runs cheaply at small N.
