@@ -27,21 +27,29 @@ static lp_reduced_workspace ws;
 typedef struct ablation_case {
   const char *name; /* what the reduced model then assumes */
   const char *set;  /* section.key=value */
+  const char *set2; /* a second switch flipped with it, or NULL */
 } ablation_case;
 
 static const ablation_case ablations[] = {
-    {"baseline (the preset as it is)", NULL},
-    {"omega = the script's constant 1.5 rad/s in eq. 21", "reduced.omega_mode=constant"},
-    {"pi = 3.14159 in l (the script)", "reduced.exact_pi=false"},
-    {"free length from eq. 22 (l = L + y - r(pi + theta))", "reduced.wrap_geometry=paper"},
-    {"friction always e^{+mu sigma} (no slip direction)", "reduced.friction_direction=fixed"},
-    {"no sticking (the heavy bob is never held)", "reduced.sticking=false"},
-    {"eq. 21 as printed (mu not divided out)", "reduced.mu_divided_out=false"},
-    {"whole preset: paper", "reduced.preset=paper"},
-    {"whole preset: paper-code (on this setup)", "reduced.preset=paper-code"},
+    {"baseline (the preset as it is)", NULL, NULL},
+    {"omega = the script's constant 1.5 rad/s in eq. 21", "reduced.omega_mode=constant", NULL},
+    {"pi = 3.14159 in l (the script)", "reduced.exact_pi=false", NULL},
+    {"free length from eq. 22 (l = L + y - r(pi + theta))", "reduced.wrap_geometry=paper", NULL},
+    {"friction always e^{+mu sigma} (no slip direction)", "reduced.friction_direction=fixed", NULL},
+    /* With the slip direction the kinetic capstan still holds a stopped bob
+     * that neither slip direction is consistent for; mu_static = mu in the
+     * experiment, so this row alone changes nothing. */
+    {"no static sticking (the kinetic capstan alone holds; mu_static = mu here)",
+     "reduced.sticking=false", NULL},
+    {"fixed friction sign and no sticking (the printed model's pair)",
+     "reduced.friction_direction=fixed", "reduced.sticking=false"},
+    {"eq. 21 as printed (mu not divided out)", "reduced.mu_divided_out=false", NULL},
+    {"whole preset: paper", "reduced.preset=paper", NULL},
+    {"whole preset: paper-code (on this setup)", "reduced.preset=paper-code", NULL},
 };
 
-static int flip_switch(const lp_scenario *base, const char *set, lp_scenario *out, lp_error *err) {
+static int flip_switch(const lp_scenario *base, const char *set, const char *set2, lp_scenario *out,
+                       lp_error *err) {
   *out = *base;
   if (!set)
     return LP_OK;
@@ -53,7 +61,8 @@ static int flip_switch(const lp_scenario *base, const char *set, lp_scenario *ou
     b.sc.reduced.sw = (lp_reduced_switches){-1, -1, -1, -1, -1, -1};
   else
     b.sc.reduced.sw = resolved;
-  if (lp_builder_set(&b, set, 0, err) != LP_OK)
+  if (lp_builder_set(&b, set, 0, err) != LP_OK ||
+      (set2 && lp_builder_set(&b, set2, 0, err) != LP_OK))
     return err->code;
   return lp_builder_finish(&b, out, err);
 }
@@ -80,7 +89,7 @@ static int write_ablation(const validate_opts *o, const lp_scenario *base, const
     lp_run_summary sum;
     lp_error e;
     lp_error_clear(&e);
-    if (flip_switch(base, ablations[i].set, &sc, &e) == LP_OK &&
+    if (flip_switch(base, ablations[i].set, ablations[i].set2, &sc, &e) == LP_OK &&
         run_reduced(&sc, &tr, &sum, &e) == LP_OK) {
       lp_compare_report rep;
       if (lp_compare_trajectories(mb, &tr, &o->tol, &rep, &e) == LP_OK) {
@@ -157,7 +166,10 @@ static int write_ablation(const validate_opts *o, const lp_scenario *base, const
   lp_csv_out_end_row(&c);
   for (size_t i = 0; i < n; i++) {
     lp_csv_out_text(&c, ablations[i].name);
-    lp_csv_out_text(&c, ablations[i].set ? ablations[i].set : "");
+    char sets[256];
+    snprintf(sets, sizeof sets, "%s%s%s", ablations[i].set ? ablations[i].set : "",
+             ablations[i].set2 ? " " : "", ablations[i].set2 ? ablations[i].set2 : "");
+    lp_csv_out_text(&c, sets);
     lp_csv_out_text(&c, res[i].status);
     lp_csv_out_number(&c, res[i].ok ? res[i].arrest_drop : NAN);
     lp_csv_out_number(&c, res[i].ok ? res[i].final_drop : NAN);
