@@ -78,8 +78,7 @@ int main(int argc, char **argv) {
   } commands[] = {
       {"reduced", lp_cmd_reduced}, {"multibody", lp_cmd_multibody}, {"paper", lp_cmd_paper},
       {"compare", lp_cmd_compare}, {"validate", lp_cmd_validate},   {"bench", lp_cmd_bench},
-      {"sweep", lp_cmd_sweep},
-      {"study", lp_cmd_study},
+      {"sweep", lp_cmd_sweep},     {"study", lp_cmd_study},
   };
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
     if (strcmp(cmd, commands[i].name) == 0)
