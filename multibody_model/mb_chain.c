@@ -74,6 +74,14 @@ int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err) {
   }
 
   s->world = dWorldCreate();
+  s->threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!s->threading) {
+    free(pts);
+    return lp_fail(err, LP_SIM_FAILED,
+                   "multibody model: ODE could not allocate the world's threading implementation");
+  }
+  dWorldSetStepThreadingImplementation(s->world, dThreadingImplementationGetFunctions(s->threading),
+                                       s->threading);
   dWorldSetGravity(s->world, 0, -sc->g, 0);
   dWorldSetERP(s->world, c->erp);
   dWorldSetCFM(s->world, c->cfm);
@@ -172,8 +180,12 @@ void mb_sim_destroy(mb_sim *s) {
     dSpaceDestroy(s->space);
   if (s->rod)
     dGeomDestroy(s->rod);
-  if (s->world)
+  if (s->world) {
+    dWorldSetStepThreadingImplementation(s->world, NULL, NULL);
     dWorldDestroy(s->world); /* destroys bodies and joints */
+  }
+  if (s->threading)
+    dThreadingFreeImplementation(s->threading);
   free(s->seg);
   free(s->seg_geom);
   free(s->cap_geom);

@@ -104,6 +104,9 @@ typedef struct mb_sim {
   lp_mb_geometry geo;
   int n;
   dWorldID world;
+  /* The world's own step threading: ODE's default one is shared by every
+   * world in the process, and sweeps step worlds on several threads. */
+  dThreadingImplementationID threading;
   dBodyID heavy, light;
   dBodyID *seg;      /* n */
   dGeomID *seg_geom; /* n */

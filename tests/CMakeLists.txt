@@ -126,7 +126,7 @@ lp_cli_case(compare.writes_json_and_plot 0 "verdict +within" --file a.csv "${HDR
 lp_cli_case(validate.against_reference 0 "wrote ab/ablation.md and ablation.csv" --
             sh -c "${LP} reduced --preset paper --scenario ${PROJECT_SOURCE_DIR}/scenarios/experiment.ini --out ref.csv >/dev/null && ${LP} validate --reference ref.csv --out-dir v --ablate --ablation-dir ab && test -s v/validation.png && test -s v/report.json && grep -q 'omega = the script' ab/ablation.md")
 # lp sweep: deterministic across threads, shardable under GNU parallel, resumable after SIGINT.
-foreach(case threads shards resume failures)
+foreach(case threads threads_multibody shards resume failures)
   add_test(NAME sweep.${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cases.sh ${LP} ${case})
 endforeach()
 lp_cli_case(sweep.bad_vary 2 "--vary rod.mu: expected start:stop:count" -- sweep --vary rod.mu=1:2 --out s.csv)

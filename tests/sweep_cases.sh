@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # lp sweep's promises, each checked against an unsharded, uninterrupted,
 # single-thread run of the same grid (byte for byte):
-#   threads   1 and 2 threads give the same file
+#   threads   1 and 2 threads give the same file (reduced; threads_multibody: the chain)
 #   shards    two shards run under GNU parallel, merged, give the same file
 #   resume    a sweep killed with SIGINT keeps its finished rows, --resume completes it
 #   failures  a bad point is a row with its status and message; the others run
@@ -20,6 +20,17 @@ case $case in
     [ "$(wc -l < one.csv)" = 401 ] || fail "expected 400 rows and a header"
     grep -q ",arrested," one.csv || fail "no arrested point in the grid"
     echo "ok: 400 points, 1 and 2 threads identical" ;;
+  threads_multibody)
+    # ODE worlds stepped on two threads at once (each world has its own
+    # threading implementation; ODE's default one is process-wide).
+    mb=(--model both --preset corrected --vary bobs.mass_ratio=5,8,12,20 --set string.length=0.3
+        --set string.mass=1.8e-4 --set release.free_length=0.2 --set multibody.segments=60
+        --set run.t_end=0.06)
+    "$lp" sweep "${mb[@]}" --threads 1 --out one.csv > /dev/null || fail "1-thread multibody sweep"
+    "$lp" sweep "${mb[@]}" --threads 2 --out two.csv > /dev/null || fail "2-thread multibody sweep"
+    cmp one.csv two.csv || fail "1 and 2 threads differ"
+    [ "$(grep -c ',completed,' one.csv)" -ge 4 ] || fail "expected the multibody points to complete"
+    echo "ok: 4 multibody points, 1 and 2 threads identical" ;;
   shards)
     command -v parallel > /dev/null || fail "GNU parallel (Debian package parallel) is not installed"
     "$lp" sweep "${grid[@]}" --threads 1 --out all.csv > /dev/null || fail "unsharded sweep"
