@@ -261,9 +261,10 @@ static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
 }
 
 /* Multibody cost per ODE step against N, and the default looping run whole.
- * The size table uses a 0.3 m string (free length 0.2 m, the same linear
- * density): a chain must have segments short enough to wrap the 0.3 mm rod,
- * and the 0.67 m string needs N >= 97 for that, which would leave N = 50 out. */
+ * The size table keeps the default's segment length (the string 0.67 m / 200)
+ * and scales the string with N, free length half of it: a chain must have
+ * segments shorter than the wrap's diameter and longer than the string's, and
+ * no single string length admits both N = 50 and N = 400. */
 static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   static const int sizes[] = {50, 100, 200, 400};
   int nsizes = quick ? 2 : 4;
@@ -275,7 +276,7 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   lp_scenario_default_experiment(&base);
   lp_reduced_resolve(&base.reduced);
   base.t_end = 0.4; /* the looping runs of results/multibody: past the arrest at every ratio */
-  const double short_length = 0.3, short_free = 0.2;
+  const double seg_len = base.string_length / base.multibody.segments;
   double sim = quick ? 0.005 : 0.02;
   struct {
     int n, ok;
@@ -285,9 +286,10 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   } r[4];
   for (int k = 0; k < nsizes; k++) {
     lp_scenario sc = base;
-    sc.string_mass = base.string_mass * short_length / base.string_length;
-    sc.string_length = short_length;
-    sc.free_length = short_free;
+    sc.string_length = seg_len * sizes[k];
+    sc.string_mass = base.string_mass * sc.string_length / base.string_length;
+    sc.linear_density = sc.string_mass / sc.string_length;
+    sc.free_length = 0.5 * sc.string_length;
     sc.multibody.segments = sizes[k];
     sc.t_end = sim;
     lp_run_summary sum;
@@ -318,13 +320,14 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   fprintf(o,
           "# Multibody speed\n\nRegenerate with `lp bench multibody` (Release build). Machine: "
           "%s. One core. The experiment's scenario with the defaults (dt = %g s, solver %s, "
-          "auto-substepping %s) on a %g m string (free length %g m, same linear density), %g s "
-          "simulated per size. A step is one dWorld step (substeps counted).\n\n| N | output "
+          "auto-substepping %s); each size keeps the default's segment length (%.4g m: the "
+          "string N x that, free length half of it, same linear density), %g s simulated per size. "
+          "A step is one dWorld step (substeps counted).\n\n| N | output "
           "steps | ODE steps | wall (s) | per ODE step (ms) | per segment-step (us) | real-time "
           "factor | note |\n|---|---|---|---|---|---|---|---|\n",
           mach, base.multibody.dt,
           base.multibody.solver == LP_MB_STEP ? "dWorldStep" : "dWorldQuickStep",
-          base.multibody.auto_substep ? "on" : "off", short_length, short_free, sim);
+          base.multibody.auto_substep ? "on" : "off", seg_len, sim);
   for (int k = 0; k < nsizes; k++)
     fprintf(o, "| %d | %ld | %ld | %.3f | %.4f | %.3f | %.4f | %s |\n", r[k].n, r[k].steps,
             r[k].ode_steps, r[k].wall, 1e3 * r[k].per_step, 1e6 * r[k].per_segment_step,

@@ -290,7 +290,9 @@ static int massive_string_study(const study_opts *o, lp_error *err) {
       rms[j * nx + i] = cell_number(&t, r, "heavy_y_rms");
     }
   }
-  lp_heatmap h = {"Reduced minus multibody drop, % of the multibody drop",
+  /* The colour saturates at +-50%: the largest strings differ by over 1000%,
+   * which would wash out the onset the map is for. */
+  lp_heatmap h = {"Reduced minus multibody drop, % of the multibody drop (colour saturates at 50%)",
                   "string mass / light bob mass (log scale)",
                   "mass ratio M/m",
                   xs,
@@ -299,7 +301,8 @@ static int massive_string_study(const study_opts *o, lp_error *err) {
                   nx,
                   ny,
                   1,
-                  "%+.0f%%"};
+                  "%+.0f%%",
+                  50};
   rc = lp_plot_heatmap(lp_path_join(path, sizeof path, o->out_dir, "massive_string.png"), &h, 1100,
                        750, err);
   lp_atomic_file f;

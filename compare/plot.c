@@ -197,6 +197,8 @@ int lp_plot_heatmap(const char *path, const lp_heatmap *h, int width, int height
   for (size_t k = 0; k < h->nx * h->ny; k++)
     if (isfinite(h->v[k]))
       vmax = fmax(vmax, fabs(h->v[k]));
+  if (h->saturate > 0)
+    vmax = h->saturate;
   if (vmax == 0)
     vmax = 1;
   plschr(0, 0.8);
@@ -208,7 +210,7 @@ int lp_plot_heatmap(const char *path, const lp_heatmap *h, int width, int height
       PLFLT cy[4] = {cell_edge(h->y, h->ny, j), cell_edge(h->y, h->ny, j),
                      cell_edge(h->y, h->ny, j + 1), cell_edge(h->y, h->ny, j + 1)};
       if (isfinite(v)) {
-        plcol1(0.5 + 0.5 * v / vmax);
+        plcol1(0.5 + 0.5 * fmax(-1.0, fmin(1.0, v / vmax)));
       } else {
         plscol0(14, 190, 190, 190);
         plcol0(14);

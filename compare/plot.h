@@ -45,6 +45,7 @@ typedef struct lp_heatmap {
   size_t nx, ny;
   int log_x;
   const char *label_format; /* printf format of the cell labels, e.g. "%+.1f" */
+  double saturate;          /* |v| at which the colour saturates; 0: the largest |v| */
 } lp_heatmap;
 int lp_plot_heatmap(const char *path, const lp_heatmap *h, int width, int height, lp_error *err);
 
