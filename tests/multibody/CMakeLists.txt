@@ -35,6 +35,13 @@ mb_case(energy_drift energy)
 # capstan drape.
 mb_case(convergence_dt convergence_dt)
 mb_case(convergence_N convergence_N_drape)
+# Auto-substepping: the Atwood machine at dt = 5e-4 s, nine times the taut
+# chain's stable step (0.56 sqrt(m_seg s / T) = 5.8e-5 s at its 0.068 N), still
+# gives g (M - m)/(M + m) within 1%; with a fixed step the same run blows up.
+mb_case(auto_substep_atwood atwood multibody.dt=5e-4)
+mb_case(fixed_step_atwood_blows_up atwood multibody.dt=5e-4 multibody.auto_substep=false)
+set_tests_properties(multibody.fixed_step_atwood_blows_up
+                     PROPERTIES PASS_REGULAR_EXPRESSION "FAIL atwood: .*exit 3.*blew up")
 
 # Bad input: exit 2 naming file, line and key; nothing written.
 set(LP $<TARGET_FILE:lp>)
