@@ -275,7 +275,6 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   lp_scenario base;
   lp_scenario_default_experiment(&base);
   lp_reduced_resolve(&base.reduced);
-  base.t_end = 0.4; /* the looping runs of results/multibody: past the arrest at every ratio */
   const double seg_len = base.string_length / base.multibody.segments;
   double sim = quick ? 0.005 : 0.02;
   struct {

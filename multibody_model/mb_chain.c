@@ -148,21 +148,30 @@ int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err) {
     dBodyID b2 = k == n ? s->light : s->seg[k];
     dJointAttach(j, b1, b2);
     dJointSetBallAnchor(j, pts[k][0], pts[k][1], pts[k][2]);
-    if (c->joint_stiffness > 0) {
-      /* A real string's axial stiffness EA and damping per joint:
-       * ERP = h k / (h k + c), CFM = 1 / (h k + c), k = EA / s. */
-      double k_s = c->joint_stiffness / len, c_s = c->joint_damping / len, h = c->dt;
-      dJointSetBallParam(j, dParamERP, h * k_s / (h * k_s + c_s));
-      dJointSetBallParam(j, dParamCFM, 1.0 / (h * k_s + c_s));
-    }
     dJointSetFeedback(j, &s->jfb[k]);
     s->joint[k] = j;
   }
+  s->step = c->dt;
+  mb_joints_set_softness(s, c->dt);
   s->rod = dCreateCapsule(0, sc->rod_radius, ROD_LENGTH);
   s->contact_group = dJointGroupCreate(0);
   s->heavy_y0 = pts[0][1];
   free(pts);
   return LP_OK;
+}
+
+void mb_joints_set_softness(mb_sim *s, double h) {
+  const lp_multibody_config *c = &s->cfg;
+  if (!(c->joint_stiffness > 0))
+    return;
+  /* A real string's axial stiffness EA and damping per joint:
+   * ERP = h k / (h k + c), CFM = 1 / (h k + c), k = EA / s; both depend on
+   * the step, so a substep sets them again. */
+  double k_s = c->joint_stiffness / s->geo.seg_len, c_s = c->joint_damping / s->geo.seg_len;
+  for (int k = 0; k <= s->n; k++) {
+    dJointSetBallParam(s->joint[k], dParamERP, h * k_s / (h * k_s + c_s));
+    dJointSetBallParam(s->joint[k], dParamCFM, 1.0 / (h * k_s + c_s));
+  }
 }
 
 void mb_sim_destroy(mb_sim *s) {

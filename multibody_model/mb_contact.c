@@ -112,11 +112,11 @@ static int add_contact(mb_sim *s, const dContactGeom *cg, const double p[3], con
   double layer = c->surface_layer, depth = cg->depth;
   if (depth < layer) {
     ct.surface.mode |= dContactMotionN;
-    ct.surface.motionN = c->contact_erp / c->dt * (depth < 0 ? -layer : depth - layer);
+    ct.surface.motionN = c->contact_erp / s->step * (depth < 0 ? -layer : depth - layer);
     /* A speculative contact (a gap, depth < 0) may close the whole gap in
      * one step, but not pass through the rod. */
     if (depth < 0)
-      ct.surface.motionN += depth / c->dt;
+      ct.surface.motionN += depth / s->step;
   }
   /* Planar: one friction direction (along the string); the second, along the
    * rod, has nothing to resist. mu2 = 0 drops its row. */

@@ -104,6 +104,7 @@ typedef struct mb_sim {
   lp_mb_geometry geo;
   int n;
   dWorldID world;
+  double step; /* s: the step being taken, dt or a substep of it */
   /* The world's own step threading: ODE's default one is shared by every
    * world in the process, and sweeps step worlds on several threads. */
   dThreadingImplementationID threading;
@@ -141,6 +142,10 @@ int mb_collide(mb_sim *s, lp_error *err);
 void mb_contacts_warm_start(mb_sim *s);
 /* After the step: lagged normals, slip speeds, friction work. */
 void mb_contacts_after_step(mb_sim *s, double dt);
+
+/* mb_chain.c: the joints' ERP and CFM from the string's stiffness for a step h
+ * (nothing when multibody.joint_stiffness is 0, rigid joints). */
+void mb_joints_set_softness(mb_sim *s, double h);
 
 /* mb_step.c: one step of h; 3 (err set) on a solver failure or blow-up. */
 int mb_step(mb_sim *s, double t, double h, lp_error *err);

@@ -59,6 +59,9 @@ static void project_planar(dBodyID b) {
 
 int mb_step(mb_sim *s, double t, double h, lp_error *err) {
   const lp_multibody_config *c = &s->cfg;
+  if (h != s->step) /* the contacts' and joints' rates are per step taken */
+    mb_joints_set_softness(s, h);
+  s->step = h;
   if (mb_collide(s, err) != LP_OK) {
     char why[sizeof err->msg];
     memcpy(why, err->msg, sizeof why);
