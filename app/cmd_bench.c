@@ -218,25 +218,35 @@ static double time_sweep(const lp_sweep *sw, int threads) {
   return now() - t0;
 }
 
+/* The same grid with each reduced method (CVODE Adams, the default, and
+ * ARKODE's Dormand-Prince), 1 and 2 threads alternating. */
 static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
-  static lp_sweep sw;
-  sw.models = LP_SWEEP_REDUCED;
-  lp_tolerances_default(&sw.tol);
-  lp_builder_init(&sw.base, LP_BASE_EXPERIMENT);
+  static const char *const methods[][2] = {{"cvode", "CVODE Adams (default)"},
+                                           {"arkode-dp", "ARKODE Dormand-Prince 5(4)"}};
+  enum { NMETHODS = 2 };
+  static lp_sweep sw[NMETHODS];
+  stats s1[NMETHODS], s2[NMETHODS];
   const char *n = quick ? "20" : "100";
-  char a[96], b[96];
-  snprintf(a, sizeof a, "bobs.mass_ratio=4:40:%s", n);
-  snprintf(b, sizeof b, "rod.mu=0.1:0.4:%s", n);
-  if (lp_sweep_add_axis(&sw, a, err) || lp_sweep_add_axis(&sw, b, err) ||
-      lp_sweep_prepare(&sw, err))
-    return err->code;
   int repeats = quick ? 1 : 5;
-  double t1[8], t2[8];
-  for (int r = 0; r < repeats; r++) {
-    t1[r] = time_sweep(&sw, 1);
-    t2[r] = time_sweep(&sw, 2);
+  for (int m = 0; m < NMETHODS; m++) {
+    sw[m].models = LP_SWEEP_REDUCED;
+    lp_tolerances_default(&sw[m].tol);
+    lp_builder_init(&sw[m].base, LP_BASE_EXPERIMENT);
+    char a[96], b[96], method[64];
+    snprintf(a, sizeof a, "bobs.mass_ratio=4:40:%s", n);
+    snprintf(b, sizeof b, "rod.mu=0.1:0.4:%s", n);
+    snprintf(method, sizeof method, "reduced.method=%s", methods[m][0]);
+    if (lp_builder_set(&sw[m].base, method, 0, err) || lp_sweep_add_axis(&sw[m], a, err) ||
+        lp_sweep_add_axis(&sw[m], b, err) || lp_sweep_prepare(&sw[m], err))
+      return err->code;
+    double t1[8], t2[8];
+    for (int r = 0; r < repeats; r++) {
+      t1[r] = time_sweep(&sw[m], 1);
+      t2[r] = time_sweep(&sw[m], 2);
+    }
+    s1[m] = summarize(t1, repeats);
+    s2[m] = summarize(t2, repeats);
   }
-  stats s1 = summarize(t1, repeats), s2 = summarize(t2, repeats);
   char mach[512], path[4200];
   machine(mach, sizeof mach);
   if (lp_make_dirs(out_dir, err) != LP_OK)
@@ -247,16 +257,22 @@ static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
   fprintf(f.fp,
           "# Sweep throughput\n\nRegenerate with `lp bench sweep` (Release build). "
           "Machine: %s. A %zu-point reduced sweep (M/m 4..40 x mu 0.1..0.4, the experiment, "
-          "corrected preset, summary rows, no files), %d repeats alternating 1 and 2 "
-          "threads; median [min, max].\n\n"
-          "| threads | seconds | points per second | speed-up |\n|---|---|---|---|\n"
-          "| 1 | %.3f [%.3f, %.3f] | %.0f | 1 |\n| 2 | %.3f [%.3f, %.3f] | %.0f | %.2fx |\n",
-          mach, sw.npoints, repeats, s1.median, s1.lo, s1.hi, (double)sw.npoints / s1.median,
-          s2.median, s2.lo, s2.hi, (double)sw.npoints / s2.median, s1.median / s2.median);
+          "corrected preset, rtol = atol = 1e-8, summary rows, no files), %d repeats alternating "
+          "1 and 2 threads; median [min, max].\n\n"
+          "| method | threads | seconds | points per second | speed-up |\n|---|---|---|---|---|\n",
+          mach, sw[0].npoints, repeats);
+  for (int m = 0; m < NMETHODS; m++)
+    fprintf(f.fp,
+            "| %s | 1 | %.3f [%.3f, %.3f] | %.0f | 1 |\n| %s | 2 | %.3f [%.3f, %.3f] | %.0f | "
+            "%.2fx |\n",
+            methods[m][1], s1[m].median, s1[m].lo, s1[m].hi, (double)sw[m].npoints / s1[m].median,
+            methods[m][1], s2[m].median, s2[m].lo, s2[m].hi, (double)sw[m].npoints / s2[m].median,
+            s1[m].median / s2[m].median);
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
   print_file(path);
-  lp_sweep_free(&sw);
+  for (int m = 0; m < NMETHODS; m++)
+    lp_sweep_free(&sw[m]);
   return LP_OK;
 }
 

@@ -129,6 +129,8 @@ lp_cli_case(validate.against_reference 0 "wrote ab/ablation.md and ablation.csv"
 foreach(case threads threads_multibody shards resume failures)
   add_test(NAME sweep.${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cases.sh ${LP} ${case})
 endforeach()
+# lp bench sweep runs both reduced methods on 1 and 2 threads (no timing asserted).
+lp_cli_case(bench.sweep_quick 0 "ARKODE Dormand-Prince 5\\(4\\) \\| 2 \\|" -- bench sweep --quick --out-dir b)
 lp_cli_case(sweep.bad_vary 2 "--vary rod.mu: expected start:stop:count" -- sweep --vary rod.mu=1:2 --out s.csv)
 lp_cli_case(sweep.unknown_vary_key 2 "--vary rod.colour: unknown key" -- sweep --vary rod.colour=1,2 --out s.csv)
 lp_cli_case(sweep.bad_shard 2 "--shard '3/2': expected K/N" -- sweep --vary rod.mu=0.1,0.2 --shard 3/2 --out s.csv)
