@@ -15,19 +15,24 @@ void lp_summary_init(lp_run_summary *s, const char *model) {
   s->max_wrap = -INFINITY;
 }
 
+/* Index of the named figure, or nextra when there is none. */
+static size_t find_extra(const lp_run_summary *s, const char *name) {
+  size_t i = 0;
+  while (i < s->nextra && strcmp(s->extra[i].name, name) != 0)
+    i++;
+  return i;
+}
+
 double lp_summary_get(const lp_run_summary *s, const char *name, double fallback) {
-  for (size_t i = 0; i < s->nextra; i++)
-    if (strcmp(s->extra[i].name, name) == 0)
-      return s->extra[i].value;
-  return fallback;
+  size_t i = find_extra(s, name);
+  return i < s->nextra ? s->extra[i].value : fallback;
 }
 
 void lp_summary_add(lp_run_summary *s, const char *name, double value, const char *unit) {
-  for (size_t i = 0; i < s->nextra; i++) {
-    if (strcmp(s->extra[i].name, name) == 0) {
-      s->extra[i].value = value;
-      return;
-    }
+  size_t i = find_extra(s, name);
+  if (i < s->nextra) {
+    s->extra[i].value = value;
+    return;
   }
   if (s->nextra >= LP_SUMMARY_MAX_EXTRA)
     return;

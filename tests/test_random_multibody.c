@@ -25,13 +25,6 @@ static double now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static double extra(const lp_run_summary *s, const char *name) {
-  for (size_t i = 0; i < s->nextra; i++)
-    if (strcmp(s->extra[i].name, name) == 0)
-      return s->extra[i].value;
-  return NAN;
-}
-
 int main(int argc, char **argv) {
   int runs = argc > 1 ? atoi(argv[1]) : 50;
   rng_state = argc > 2 ? strtoull(argv[2], NULL, 10) : 4711ULL;
@@ -81,7 +74,8 @@ int main(int argc, char **argv) {
     EXPECT(wall < 120, "run %d took %.1f s", k, wall);
     if (rc == 0) {
       n_ok++;
-      double stretch = extra(&sum, "max_stretch"), depth = extra(&sum, "max_penetration");
+      double stretch = lp_summary_get(&sum, "max_stretch", NAN),
+             depth = lp_summary_get(&sum, "max_penetration", NAN);
       worst_stretch = fmax(worst_stretch, stretch / sc.string_length);
       worst_depth = fmax(worst_depth, depth / sc.string_radius);
       EXPECT(stretch <= sc.multibody.max_stretch * sc.string_length,

@@ -93,11 +93,8 @@ int main(int argc, char **argv) {
         t2pi = lp_traj_at(&tr, i, 0);
         break;
       }
-    double drift = 0;
+    double drift = lp_summary_get(&sum, "drift_after_arrest", 0);
     char t2pi_text[32];
-    for (size_t i = 0; i < sum.nextra; i++)
-      if (strcmp(sum.extra[i].name, "drift_after_arrest") == 0)
-        drift = sum.extra[i].value;
     printf("| %s | %s | %.4f | %.4f | %.4f | %.4f | %.3f | %.4f | %.4f | %ld | %.1f | %s |\n", arg,
            rc ? "FAILED" : sum.status, sum.arrested ? sum.arrest_time : -1,
            sum.arrested ? sum.arrest_drop : -1, sum.final_drop, drift, sum.max_wrap,
