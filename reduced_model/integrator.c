@@ -2,6 +2,7 @@
 
 #include "nvector_small.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -44,6 +45,37 @@ void lp_integrator_destroy(lp_integrator *ig) {
   if (ig->ctx)
     SUNContext_Free(&ig->ctx);
   memset(ig, 0, sizeof *ig);
+}
+
+static double scaled_rms(int n, const double *v, const double *scale) {
+  double s = 0;
+  for (int i = 0; i < n; i++)
+    s += (v[i] / scale[i]) * (v[i] / scale[i]);
+  return sqrt(s / n);
+}
+
+int lp_rk_initial_step(lp_ode_rhs rhs, void *user, int n, double t0, const double *y0,
+                       const double *f0, double rtol, double atol, int order, double *h) {
+  enum { MAXN = 16 };
+  double scale[MAXN] = {0}, y1[MAXN] = {0}, f1[MAXN] = {0}, df[MAXN] = {0};
+  if (n < 1 || n > MAXN)
+    return -1;
+  for (int i = 0; i < n; i++)
+    scale[i] = atol + fabs(y0[i]) * rtol;
+  double d0 = scaled_rms(n, y0, scale), d1 = scaled_rms(n, f0, scale);
+  double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+  for (int i = 0; i < n; i++)
+    y1[i] = y0[i] + h0 * f0[i];
+  int rc = rhs(t0 + h0, y1, f1, user);
+  if (rc != 0)
+    return rc;
+  for (int i = 0; i < n; i++)
+    df[i] = f1[i] - f0[i];
+  double d2 = scaled_rms(n, df, scale) / h0;
+  double h1 = (d1 <= 1e-15 && d2 <= 1e-15) ? fmax(1e-6, h0 * 1e-3)
+                                           : pow(0.01 / fmax(d1, d2), 1.0 / (order + 1));
+  *h = fmin(100 * h0, h1);
+  return 0;
 }
 
 int lp_integrator_rhs(realtype t, N_Vector y, N_Vector dy, void *ud) {

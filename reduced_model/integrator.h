@@ -39,6 +39,7 @@ typedef struct lp_integrator {
   SUNLinearSolver ls;
   lp_integrator_problem prob;
   int nroots_set;
+  long rhs_outside;  /* rhs evaluations made outside SUNDIALS (the starting step) */
   char message[512]; /* the last diagnosis SUNDIALS reported */
   const struct lp_integrator_ops *ops;
 } lp_integrator;
@@ -67,6 +68,14 @@ int lp_integrator_start(lp_integrator *ig, lp_method method, const lp_integrator
 /* The current state after advance. */
 static inline double *lp_integrator_state(lp_integrator *ig) { return N_VGetArrayPointer(ig->y); }
 void lp_integrator_destroy(lp_integrator *ig);
+
+/* A starting step for an explicit Runge-Kutta pair whose error estimate is of
+ * order `order`: the algorithm of Hairer, Norsett & Wanner (Solving ODEs I,
+ * sec. II.4) that SciPy's solve_ivp and MATLAB's ode45 use, with the RMS norm
+ * scaled by atol + rtol |y0|. f0 = rhs(t0, y0); one more rhs evaluation.
+ * Returns rhs's status (non-zero: no estimate, *h untouched). */
+int lp_rk_initial_step(lp_ode_rhs rhs, void *user, int n, double t0, const double *y0,
+                       const double *f0, double rtol, double atol, int order, double *h);
 
 /* The callbacks both backends hand to SUNDIALS (CVODE's and ARKODE's function
  * types agree): user data is the lp_integrator. */

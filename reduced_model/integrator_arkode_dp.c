@@ -1,6 +1,13 @@
 /* ARKODE's explicit Dormand-Prince 5(4) pair: the method of MATLAB's ode45,
- * so that the published script can be reproduced with its own integrator. */
+ * so that the published script can be reproduced with its own integrator.
+ * Step control as the explicit codes we are compared with (SciPy's RK45):
+ * an I controller h' = 0.9 h err^(-1/5), growth at most 10 per step, no
+ * error bias, and Hairer's starting step. ARKODE's defaults (PID, bias 1.5,
+ * a hold band [1, 1.5]) and its starting step, which is bounded by atol/|f|
+ * on the velocities that start at zero (1.5e-11 s in the default scenario),
+ * took 34 steps and 262 right-hand sides where this takes 23 and 154. */
 #include <arkode/arkode_erkstep.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -29,6 +36,24 @@ static int dp_start(lp_integrator *ig, double t0, const double *y0, lp_error *er
     CHECK(ERKStepReInit(ig->mem, lp_integrator_rhs, t0, ig->y));
   }
   CHECK(ERKStepSStolerances(ig->mem, pb->rtol, pb->atol));
+  /* I controller (2) with its default parameters, exponent from the method's
+   * order q = 5 rather than the embedding's (pq = 1). */
+  CHECK(ERKStepSetAdaptivityMethod(ig->mem, 2, 1, 1, NULL));
+  CHECK(ERKStepSetErrorBias(ig->mem, 1.0));
+  CHECK(ERKStepSetSafetyFactor(ig->mem, 0.9));
+  CHECK(ERKStepSetMaxGrowth(ig->mem, 10.0));
+  CHECK(ERKStepSetFixedStepBounds(ig->mem, 1.0, 1.0));
+  /* Order 4: the embedded estimate's, as SciPy's RK45 passes it. A failed
+   * rhs leaves ARKODE its own estimate, and ARKODE then reports the failure. */
+  double f0[16], h0 = 0;
+  ig->rhs_outside = 0;
+  if (pb->n <= 16 && pb->rhs(t0, y0, f0, pb->user) == 0) {
+    ig->rhs_outside = 2;
+    if (lp_rk_initial_step(pb->rhs, pb->user, pb->n, t0, y0, f0, pb->rtol, pb->atol, 4, &h0) != 0 ||
+        !isfinite(h0) || h0 <= 0)
+      h0 = 0;
+  }
+  CHECK(ERKStepSetInitStep(ig->mem, fmin(h0, pb->t_stop - t0)));
   CHECK(ERKStepSetMaxNumSteps(ig->mem, pb->max_steps));
   CHECK(ERKStepSetStopTime(ig->mem, pb->t_stop));
   if (pb->nroots > 0 && ig->nroots_set != pb->nroots) {
@@ -68,6 +93,7 @@ static int dp_advance(lp_integrator *ig, double tout, double *t, int *status, in
 static void dp_stats(lp_integrator *ig, long *steps, long *rhs_evals) {
   ERKStepGetNumSteps(ig->mem, steps);
   ERKStepGetNumRhsEvals(ig->mem, rhs_evals);
+  *rhs_evals += ig->rhs_outside;
 }
 
 static void dp_free(lp_integrator *ig) { ERKStepFree(&ig->mem); }

@@ -47,6 +47,7 @@ static int cvode_start(lp_integrator *ig, double t0, const double *y0, lp_error 
   } else {
     CHECK(CVodeReInit(ig->mem, t0, ig->y));
   }
+  ig->rhs_outside = 0;
   CHECK(CVodeSStolerances(ig->mem, pb->rtol, pb->atol));
   CHECK(CVodeSetMaxNumSteps(ig->mem, pb->max_steps));
   CHECK(CVodeSetStopTime(ig->mem, pb->t_stop));

@@ -5,68 +5,72 @@
 #define DATA(v) NV_DATA_S(v)
 #define LEN(v) NV_LENGTH_S(v)
 
+/* The reduced model's state has four elements. A constant trip count lets the
+ * compiler unroll the loop and drop its run-time length and overlap checks,
+ * which for four elements cost more than the arithmetic. */
+enum { STATE_N = 4 };
+#define FOR_EACH(i, n, stmt)                                                                       \
+  do {                                                                                             \
+    if ((n) == STATE_N) {                                                                          \
+      for (sunindextype i = 0; i < STATE_N; i++)                                                   \
+        stmt;                                                                                      \
+    } else {                                                                                       \
+      for (sunindextype i = 0, n_ = (n); i < n_; i++)                                              \
+        stmt;                                                                                      \
+    }                                                                                              \
+  } while (0)
+
 static void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   const realtype *xd = DATA(x), *yd = DATA(y);
   realtype *zd = DATA(z);
-  for (sunindextype i = 0, n = LEN(x); i < n; i++)
-    zd[i] = a * xd[i] + b * yd[i];
+  FOR_EACH(i, LEN(x), zd[i] = a * xd[i] + b * yd[i]);
 }
 
 static void constant(realtype c, N_Vector z) {
   realtype *zd = DATA(z);
-  for (sunindextype i = 0, n = LEN(z); i < n; i++)
-    zd[i] = c;
+  FOR_EACH(i, LEN(z), zd[i] = c);
 }
 
 static void prod(N_Vector x, N_Vector y, N_Vector z) {
   const realtype *xd = DATA(x), *yd = DATA(y);
   realtype *zd = DATA(z);
-  for (sunindextype i = 0, n = LEN(x); i < n; i++)
-    zd[i] = xd[i] * yd[i];
+  FOR_EACH(i, LEN(x), zd[i] = xd[i] * yd[i]);
 }
 
 static void divide(N_Vector x, N_Vector y, N_Vector z) {
   const realtype *xd = DATA(x), *yd = DATA(y);
   realtype *zd = DATA(z);
-  for (sunindextype i = 0, n = LEN(x); i < n; i++)
-    zd[i] = xd[i] / yd[i];
+  FOR_EACH(i, LEN(x), zd[i] = xd[i] / yd[i]);
 }
 
 static void scale(realtype c, N_Vector x, N_Vector z) {
   const realtype *xd = DATA(x);
   realtype *zd = DATA(z);
-  for (sunindextype i = 0, n = LEN(x); i < n; i++)
-    zd[i] = c * xd[i];
+  FOR_EACH(i, LEN(x), zd[i] = c * xd[i]);
 }
 
 static void absolute(N_Vector x, N_Vector z) {
   const realtype *xd = DATA(x);
   realtype *zd = DATA(z);
-  for (sunindextype i = 0, n = LEN(x); i < n; i++)
-    zd[i] = fabs(xd[i]);
+  FOR_EACH(i, LEN(x), zd[i] = fabs(xd[i]));
 }
 
 static void inverse(N_Vector x, N_Vector z) {
   const realtype *xd = DATA(x);
   realtype *zd = DATA(z);
-  for (sunindextype i = 0, n = LEN(x); i < n; i++)
-    zd[i] = 1.0 / xd[i];
+  FOR_EACH(i, LEN(x), zd[i] = 1.0 / xd[i]);
 }
 
 static void add_const(N_Vector x, realtype b, N_Vector z) {
   const realtype *xd = DATA(x);
   realtype *zd = DATA(z);
-  for (sunindextype i = 0, n = LEN(x); i < n; i++)
-    zd[i] = xd[i] + b;
+  FOR_EACH(i, LEN(x), zd[i] = xd[i] + b);
 }
 
 static realtype wsqr_sum(N_Vector x, N_Vector w) {
   const realtype *xd = DATA(x), *wd = DATA(w);
   realtype s = 0;
-  for (sunindextype i = 0, n = LEN(x); i < n; i++) {
-    realtype p = xd[i] * wd[i];
-    s += p * p;
-  }
+  FOR_EACH(i, LEN(x), s += (xd[i] * wd[i]) * (xd[i] * wd[i]));
   return s;
 }
 
@@ -77,8 +81,7 @@ static realtype wrms_norm(N_Vector x, N_Vector w) {
 static realtype max_norm(N_Vector x) {
   const realtype *xd = DATA(x);
   realtype m = 0;
-  for (sunindextype i = 0, n = LEN(x); i < n; i++)
-    m = fmax(m, fabs(xd[i]));
+  FOR_EACH(i, LEN(x), m = fmax(m, fabs(xd[i])));
   return m;
 }
 
@@ -88,15 +91,13 @@ static int linear_combination(int nv, realtype *c, N_Vector *x, N_Vector z) {
   realtype acc[16];
   if (n > 16) /* not a small vector after all: the library's own kernel */
     return N_VLinearCombination_Serial(nv, c, x, z);
-  for (sunindextype i = 0; i < n; i++)
-    acc[i] = c[0] * DATA(x[0])[i];
+  const realtype *x0 = DATA(x[0]);
+  FOR_EACH(i, n, acc[i] = c[0] * x0[i]);
   for (int k = 1; k < nv; k++) {
     const realtype *xd = DATA(x[k]);
-    for (sunindextype i = 0; i < n; i++)
-      acc[i] += c[k] * xd[i];
+    FOR_EACH(i, n, acc[i] += c[k] * xd[i]);
   }
-  for (sunindextype i = 0; i < n; i++)
-    zd[i] = acc[i];
+  FOR_EACH(i, n, zd[i] = acc[i]);
   return 0;
 }
 
@@ -106,8 +107,7 @@ static int scale_add_multi(int nv, realtype *a, N_Vector x, N_Vector *y, N_Vecto
   for (int k = 0; k < nv; k++) {
     const realtype *yd = DATA(y[k]);
     realtype *zd = DATA(z[k]);
-    for (sunindextype i = 0; i < n; i++)
-      zd[i] = a[k] * xd[i] + yd[i];
+    FOR_EACH(i, n, zd[i] = a[k] * xd[i] + yd[i]);
   }
   return 0;
 }

@@ -213,6 +213,7 @@ int lp_reduced_run(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *tra
     fail = err->code;
     goto done;
   }
+  c.rhs_failed = 0; /* a starting-step probe is not the run failing */
   track_sample(&tk, &c, 0.0, s);
   if (traj && (fail = record_row(traj, &c, 0.0, s, err)) != LP_OK)
     goto done;
@@ -309,6 +310,7 @@ int lp_reduced_run(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *tra
         fail = err->code;
         goto done;
       }
+      c.rhs_failed = 0;
       continue;
     }
     /* Reached tout. */

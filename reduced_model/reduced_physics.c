@@ -47,17 +47,25 @@ double lp_eq21_omega(const lp_reduced_params *p, double theta_dot) {
   return p->sw.omega_mode == LP_OMEGA_CONSTANT ? p->omega : theta_dot;
 }
 
-double lp_static_light_tension(const lp_reduced_params *p, const double *s) {
+/* The bodies below take cos(theta) or sin(theta) from the caller, so that the
+ * right-hand side, which needs both, has them from one sincos (GCC merges the
+ * two calls once they are in one function): 4% of a Dormand-Prince run. */
+static inline double static_light_tension(const lp_reduced_params *p, const double *s,
+                                          double cos_theta) {
   double l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
   double w = lp_eq21_omega(p, s[LP_THETA_DOT]);
-  return p->m * p->g * cos(s[LP_THETA]) + p->m * l * w * w;
+  return p->m * p->g * cos_theta + p->m * l * w * w;
 }
 
-double lp_heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
-                      double *tension_light, double *tension_heavy) {
+double lp_static_light_tension(const lp_reduced_params *p, const double *s) {
+  return static_light_tension(p, s, cos(s[LP_THETA]));
+}
+
+static inline double heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
+                                 double cos_theta, double *tension_light, double *tension_heavy) {
   double theta = s[LP_THETA];
   double sigma = lp_wrap_angle(theta);
-  double tr_static = lp_static_light_tension(p, s); /* m g cos(theta) + m l omega^2 */
+  double tr_static = static_light_tension(p, s, cos_theta); /* m g cos(theta) + m l omega^2 */
   double a;
   if (mode == LP_HEAVY_STUCK) {
     a = 0;
@@ -84,20 +92,31 @@ double lp_heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode, const doub
   return a;
 }
 
+double lp_heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
+                      double *tension_light, double *tension_heavy) {
+  return heavy_accel(p, mode, s, cos(s[LP_THETA]), tension_light, tension_heavy);
+}
+
+static inline double theta_accel(const lp_reduced_params *p, double sin_theta, double theta_dot,
+                                 double l, double l_dot) {
+  return -(p->angular_factor / l) * p->g * sin_theta - (2.0 / l) * theta_dot * l_dot;
+}
+
 double lp_theta_accel(const lp_reduced_params *p, double theta, double theta_dot, double l,
                       double l_dot) {
-  return -(p->angular_factor / l) * p->g * sin(theta) - (2.0 / l) * theta_dot * l_dot;
+  return theta_accel(p, sin(theta), theta_dot, l, l_dot);
 }
 
 int lp_reduced_rhs(const lp_reduced_params *p, lp_heavy_mode mode, const double *s, double *ds) {
   if (p->heavy_fixed)
     mode = LP_HEAVY_STUCK;
   double y_dot = mode == LP_HEAVY_STUCK ? 0.0 : s[LP_Y_DOT];
-  double y_acc = lp_heavy_accel(p, mode, s, NULL, NULL);
+  double sin_theta = sin(s[LP_THETA]), cos_theta = cos(s[LP_THETA]);
+  double y_acc = heavy_accel(p, mode, s, cos_theta, NULL, NULL);
   double l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
   double l_dot = lp_free_length_rate(p, s[LP_THETA_DOT], y_dot);
   ds[LP_THETA] = s[LP_THETA_DOT];
-  ds[LP_THETA_DOT] = lp_theta_accel(p, s[LP_THETA], s[LP_THETA_DOT], l, l_dot);
+  ds[LP_THETA_DOT] = theta_accel(p, sin_theta, s[LP_THETA_DOT], l, l_dot);
   ds[LP_Y] = y_dot;
   ds[LP_Y_DOT] = y_acc;
   for (int i = 0; i < LP_REDUCED_NSTATE; i++)

@@ -13,6 +13,9 @@ endfunction()
 lp_test(test_reduced_script)
 add_test(NAME reduced.script_vs_octave COMMAND test_reduced_script
          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/paper_code_octave.csv)
+lp_test(test_initial_step)
+add_test(NAME reduced.initial_step_vs_scipy COMMAND test_initial_step
+         ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/initial_step_scipy.csv)
 lp_test(test_reduced_analytic)
 add_test(NAME reduced.analytic_limits COMMAND test_reduced_analytic)
 
