@@ -134,7 +134,8 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
   int have_octave = external(cmd, &octave_us, &octave_nfev) == 0;
   /* The harness again, right after, so the ratio compares neighbouring moments. */
   stats s2 = time_reduced(&script, runs, repeats, &rhs_s, &steps_s, err);
-  double ours = 0.5 * (s.median + s2.median);
+  stats d2 = time_reduced(&dp, runs, repeats, &rhs_d, &steps_d, err);
+  double ours = 0.5 * (s.median + s2.median), ours_dp = 0.5 * (d.median + d2.median);
 
   char mach[512], path[4200];
   machine(mach, sizeof mach);
@@ -165,6 +166,10 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
           "%ld |\n",
           d.median, d.lo, d.hi, 1e6 / d.median, steps_d, rhs_d);
   fprintf(o,
+          "| same, repeated after the external solvers | ARKODE Dormand-Prince 5(4) | %.2f "
+          "[%.2f, %.2f] | %.0f | %ld | %ld |\n",
+          d2.median, d2.lo, d2.hi, 1e6 / d2.median, steps_d, rhs_d);
+  fprintf(o,
           "| experiment, corrected (stick-slip events, 0.4 s) | CVODE Adams | %.2f [%.2f, "
           "%.2f] | %.0f | %ld | %ld |\n",
           e.median, e.lo, e.hi, 1e6 / e.median, steps_e, rhs_e);
@@ -173,23 +178,48 @@ static int bench_reduced(const char *out_dir, int quick, lp_error *err) {
              "integrated to 0.3 s at rtol = atol = 1e-8.\n\n"
              "| solver | us per run | RHS evaluations | our speed-up |\n|---|---|---|---|\n");
   fprintf(o, "| lp, CVODE Adams (the default method) | %.2f | %ld | 1 |\n", ours, rhs_s);
-  fprintf(o, "| lp, ARKODE Dormand-Prince 5(4) | %.2f | %ld | %.2fx |\n", d.median, rhs_d,
-          ours / d.median);
+  fprintf(o, "| lp, ARKODE Dormand-Prince 5(4) (ode45's method) | %.2f | %ld | %.2fx |\n", ours_dp,
+          rhs_d, ours / ours_dp);
   if (have_scipy)
     fprintf(o, "| SciPy solve_ivp RK45 | %.1f | %ld | CVODE %.0fx, DP %.0fx |\n", scipy_us,
-            scipy_nfev, scipy_us / ours, scipy_us / d.median);
+            scipy_nfev, scipy_us / ours, scipy_us / ours_dp);
   else
     fprintf(o, "| SciPy solve_ivp RK45 | not installed (python3-scipy) | | |\n");
   if (have_octave)
     fprintf(o, "| GNU Octave ode45 | %.1f | %ld | CVODE %.0fx, DP %.0fx |\n", octave_us,
-            octave_nfev, octave_us / ours, octave_us / d.median);
+            octave_nfev, octave_us / ours, octave_us / ours_dp);
   else
     fprintf(o, "| GNU Octave ode45 | not installed (octave) | | |\n");
-  fprintf(o,
-          "\nWhere the time goes (callgrind, Release build): about 8,000 instructions per "
-          "CVODE step and 12,000 per Dormand-Prince step of SUNDIALS' own bookkeeping, against "
-          "about 300 per right-hand side; the serial vector kernels are replaced by small-vector "
-          "ones (reduced_model/nvector_small.c), which took 40%% off.\n");
+  /* The figures issue 2 asks for: a run within 20 us, 50x SciPy, 500x Octave. */
+  fprintf(o, "\nTargets (one run at most 20 us; at least 50x SciPy's RK45 and 500x Octave's "
+             "ode45):\n\n| method | 20 us | 50x SciPy | 500x Octave |\n|---|---|---|---|\n");
+  const char *names[2] = {"CVODE Adams", "ARKODE Dormand-Prince 5(4)"};
+  double us[2] = {ours, ours_dp};
+  for (int k = 0; k < 2; k++) {
+    char sc_cell[64] = "not measured", oc_cell[64] = "not measured";
+    if (have_scipy)
+      snprintf(sc_cell, sizeof sc_cell, "%s (%.0fx)", scipy_us / us[k] >= 50 ? "met" : "missed",
+               scipy_us / us[k]);
+    if (have_octave)
+      snprintf(oc_cell, sizeof oc_cell, "%s (%.0fx)", octave_us / us[k] >= 500 ? "met" : "missed",
+               octave_us / us[k]);
+    fprintf(o, "| %s | %s (%.1f us) | %s | %s |\n", names[k], us[k] <= 20 ? "met" : "missed", us[k],
+            sc_cell, oc_cell);
+  }
+  fprintf(
+      o,
+      "\nWhere the time goes (callgrind, Release build). Dormand-Prince: about 200,000 "
+      "instructions a run, of which the right-hand side is 27%%, SUNDIALS' root checks 20%% and "
+      "its stepping about 5,000 a step. Its step control is SciPy's (an I controller with safety "
+      "0.9, growth at most 10, no error bias) and its first step Hairer's, the one SciPy and "
+      "ode45 take (reduced_model/integrator_arkode_dp.c); with ARKODE's defaults (PID control, "
+      "bias 1.5, a hold band, and a starting step of 1.5e-11 s, bounded by atol/|f| on the "
+      "velocities that start at zero) the same run took 34 steps, 262 right-hand sides and "
+      "33 us. CVODE Adams spends about 8,000 instructions a step on its own bookkeeping and "
+      "needs 73 steps: a multistep method restarts at order 1 with a tiny step, and a 0.3 s run "
+      "is mostly that ramp (a larger first step makes it slower, not faster). The serial vector "
+      "kernels are replaced by fixed-length ones for the four-element state "
+      "(reduced_model/nvector_small.c).\n");
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
   print_file(path);

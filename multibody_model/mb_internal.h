@@ -128,6 +128,11 @@ typedef struct mb_sim {
   /* per-step figures */
   double max_depth;     /* deepest rod contact this step */
   double friction_work; /* accumulated, J (<= 0) */
+  /* Constraint impulse through the heavy and light end joints since the last
+   * output row (N s), and the time it spans (s): their ratio is the mean
+   * tension over the row's interval, without the segments' fast oscillation,
+   * which the instantaneous joint force carries. */
+  double impulse_heavy[3], impulse_light[3], impulse_time;
   long lcp_messages;
   double heavy_y0;
 } mb_sim;

@@ -84,6 +84,11 @@ int mb_step(mb_sim *s, double t, double h, lp_error *err) {
                    "working memory",
                    t);
   update_joint_totals(s);
+  for (int i = 0; i < 3; i++) {
+    s->impulse_heavy[i] += s->joint_total[0][i] * h;
+    s->impulse_light[i] += s->joint_total[s->n][6 + i] * h;
+  }
+  s->impulse_time += h;
   if (c->planar) {
     for (int i = 0; i < s->n; i++)
       project_planar(s->seg[i]);

@@ -10,8 +10,20 @@
 
 #include "mb_internal.h"
 
-static const char *const extra_columns[] = {"energy",       "friction_work",   "stretch",
-                                            "rod_contacts", "max_penetration", "tension_light"};
+/* tension_heavy and tension_light are the impulse through the end joint over
+ * each output interval divided by it: what a force sensor averaging over
+ * output_dt reads. The joint force of the row's last step (the *_instant
+ * columns) carries the chain's chordal jerks over the rod, so that samples of
+ * it average 11% below the Atwood tension where the interval means are within
+ * 1% (tests multibody.atwood_tension, capstan_tension_ratio). */
+static const char *const extra_columns[] = {"energy",
+                                            "friction_work",
+                                            "stretch",
+                                            "rod_contacts",
+                                            "max_penetration",
+                                            "tension_light",
+                                            "tension_heavy_instant",
+                                            "tension_light_instant"};
 #define NEXTRA (sizeof extra_columns / sizeof extra_columns[0])
 
 /* The heavy bob counts as falling once it moves down faster than this, and
@@ -47,9 +59,15 @@ static double now_seconds(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static double norm3(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+/* Impulse over time since the last row; at release, the force itself. */
+static double mean_force(const double impulse[3], double time, double instant) {
+  return time > 0 ? norm3(impulse) / time : instant;
+}
+
 static int record(lp_traj *traj, const mb_sim *s, double t, const mb_obs *o, lp_error *err) {
-  const double *fl = s->joint_total[s->n];
-  double tl = sqrt(fl[6] * fl[6] + fl[7] * fl[7] + fl[8] * fl[8]);
+  double tl = norm3(&s->joint_total[s->n][6]);
   double row[LP_NREQUIRED + NEXTRA] = {
       t,
       o->heavy_y,
@@ -60,12 +78,14 @@ static int record(lp_traj *traj, const mb_sim *s, double t, const mb_obs *o, lp_
       o->theta_dot,
       o->free_length,
       o->wrap,
-      o->tension_heavy,
+      mean_force(s->impulse_heavy, s->impulse_time, o->tension_heavy),
       o->energy,
       s->friction_work,
       o->stretch,
       (double)o->contacts,
       o->max_depth,
+      mean_force(s->impulse_light, s->impulse_time, tl),
+      o->tension_heavy,
       tl,
   };
   return lp_traj_append(traj, row, err);
@@ -184,6 +204,9 @@ int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, 
       track(&tk, t, &o);
       if (traj && (rc = record(traj, &s, t, &o, err)) != LP_OK)
         goto done;
+      memset(s.impulse_heavy, 0, sizeof s.impulse_heavy);
+      memset(s.impulse_light, 0, sizeof s.impulse_light);
+      s.impulse_time = 0;
       while ((double)k_out * sc->output_dt <= t + 1e-9 * c->dt)
         k_out++;
       if (o.contacts > 0 && o.free_length < s.geo.seg_len) {

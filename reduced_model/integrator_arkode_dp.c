@@ -5,7 +5,7 @@
  * error bias, and Hairer's starting step. ARKODE's defaults (PID, bias 1.5,
  * a hold band [1, 1.5]) and its starting step, which is bounded by atol/|f|
  * on the velocities that start at zero (1.5e-11 s in the default scenario),
- * took 34 steps and 262 right-hand sides where this takes 23 and 154. */
+ * took 34 steps and 262 right-hand sides where this takes 22 and 142. */
 #include <arkode/arkode_erkstep.h>
 #include <math.h>
 #include <stdio.h>

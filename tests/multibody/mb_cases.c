@@ -224,6 +224,80 @@ int mbc_capstan(const mbc_config *cfg, int turns_extra, mbc_result *r) {
                     mbc_capstan_accel(M, m, mu, sigma, G_STD), 0.03, 0.12, r);
 }
 
+/* Mean of a column over the rows with t in (t1, t2]; NAN without rows. The
+ * tension columns are impulse over each row's interval, so with equal
+ * intervals this is the impulse over (t1, t2] divided by its length. */
+static double window_mean(const lp_traj *tr, const char *column, double t1, double t2) {
+  int ct = lp_traj_column(tr, "t"), cy = lp_traj_column(tr, column);
+  double sum = 0;
+  int n = 0;
+  for (size_t i = 0; ct >= 0 && cy >= 0 && i < tr->nrows; i++) {
+    double t = lp_traj_at(tr, i, (size_t)ct);
+    if (t > t1 + 1e-12 && t <= t2 + 1e-12) {
+      sum += lp_traj_at(tr, i, (size_t)cy);
+      n++;
+    }
+  }
+  return n ? sum / n : NAN;
+}
+
+/* Runs a drape case and returns the window means of the two end tensions. */
+static int tension_case(const mbc_config *cfg, const char *const *sets, int nsets, double t1,
+                        double t2, double *heavy, double *light, mbc_result *r) {
+  lp_scenario sc;
+  lp_error err;
+  *heavy = *light = NAN;
+  if (mbc_scenario(&sc, sets, nsets, cfg, &err) != LP_OK) {
+    r->rc = err.code;
+    snprintf(r->note, sizeof r->note, "%s", err.msg);
+    return err.code;
+  }
+  lp_traj tr = {0};
+  lp_run_summary sum;
+  int rc = run_case(&sc, &tr, &sum, r);
+  if (rc == LP_OK) {
+    *heavy = window_mean(&tr, "tension_heavy", t1, t2);
+    *light = window_mean(&tr, "tension_light", t1, t2);
+  }
+  lp_traj_free(&tr);
+  return rc;
+}
+
+int mbc_atwood_tension(const mbc_config *cfg, mbc_result *r) {
+  begin(r, "atwood_tension", 0.03);
+  const double M = 0.030732, m = LIGHT_MASS;
+  const char *sets[] = {DRAPE_SETS, "release.theta0=0", "rod.mu=0", "rod.mu_static=0",
+                        "run.t_end=0.1"};
+  double th, tl;
+  tension_case(cfg, sets, (int)(sizeof sets / sizeof sets[0]), 0.02, 0.1, &th, &tl, r);
+  r->expected = 2 * m * M * G_STD / (m + M);
+  r->measured = th;
+  snprintf(r->note, sizeof r->note,
+           "2 m M g/(m + M), M/m = 7.88, wrap pi, mu = 0: tension_heavy (interval means) over "
+           "0.02-0.1 s "
+           "(light end %.6g N). The tension is M (g - a), a difference that turns the "
+           "acceleration's error into 3.4 times as much here, hence 3%%.",
+           tl);
+  return finish_rel(r);
+}
+
+int mbc_capstan_tension_ratio(const mbc_config *cfg, mbc_result *r) {
+  begin(r, "capstan_tension_ratio", 0.04);
+  const double mu = 0.257;
+  const char *sets[] = {DRAPE_SETS, "release.theta0=0", "rod.mu=0.257", "rod.mu_static=0.257",
+                        "run.t_end=0.12"};
+  double th, tl;
+  tension_case(cfg, sets, (int)(sizeof sets / sizeof sets[0]), 0.03, 0.12, &th, &tl, r);
+  r->expected = exp(mu * M_PI);
+  r->measured = th / tl;
+  snprintf(r->note, sizeof r->note,
+           "the capstan equation T_heavy / T_light = e^{mu sigma}, mu = 0.257, sigma = pi, "
+           "sliding, M/m = 7.88: ratio of tension_heavy (%.6g N) to tension_light "
+           "(%.6g N) over 0.03-0.12 s",
+           th, tl);
+  return finish_rel(r);
+}
+
 /* Holding: mu = 0.257 sliding, mu_static = 0.3 sticking, wrap pi. */
 static int hold_case(const mbc_config *cfg, double factor, mbc_result *r) {
   const double mu_s = 0.3, m = LIGHT_MASS, e = exp(mu_s * M_PI);

@@ -56,6 +56,10 @@ double mbc_capstan_accel(double M, double m, double mu, double sigma, double g);
 /* The cases. Each fills r and returns r->pass. */
 int mbc_atwood(const mbc_config *cfg, mbc_result *r);
 int mbc_capstan(const mbc_config *cfg, int turns_extra, mbc_result *r); /* wrap pi (+2 pi) */
+/* The end tensions (impulse means over the window): Atwood's 2 m M g/(m + M)
+ * at mu = 0, and the capstan ratio T_heavy / T_light = e^{mu pi} sliding. */
+int mbc_atwood_tension(const mbc_config *cfg, mbc_result *r);
+int mbc_capstan_tension_ratio(const mbc_config *cfg, mbc_result *r);
 int mbc_hold(const mbc_config *cfg, mbc_result *r); /* M/m = 0.95 e^{mu_s pi}: holds */
 int mbc_slip(const mbc_config *cfg, mbc_result *r); /* M/m = 1.1 e^{mu_s pi}: slips */
 int mbc_pendulum(const mbc_config *cfg, mbc_result *r);

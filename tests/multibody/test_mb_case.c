@@ -17,6 +17,10 @@ int main(int argc, char **argv) {
   mbc_result r;
   if (strcmp(name, "atwood") == 0)
     mbc_atwood(&cfg, &r);
+  else if (strcmp(name, "atwood_tension") == 0)
+    mbc_atwood_tension(&cfg, &r);
+  else if (strcmp(name, "capstan_tension_ratio") == 0)
+    mbc_capstan_tension_ratio(&cfg, &r);
   else if (strcmp(name, "capstan_pi") == 0)
     mbc_capstan(&cfg, 0, &r);
   else if (strcmp(name, "capstan_3pi") == 0)
