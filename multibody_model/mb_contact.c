@@ -158,11 +158,14 @@ static void self_near(void *data, dGeomID g1, dGeomID g2) {
   segment_ends(s, i, a, b);
   seg_axis(s, i, axis);
   for (int k = 0; k < nc; k++) {
-    /* String on string: the kinetic coefficient as a plain Coulomb
-     * coefficient (no lagged history is kept for segment pairs). */
+    /* String on string: frictionless. With mu as a dContactApprox1
+     * coefficient (no lagged history is kept for segment pairs) the 3 pi
+     * helix blew up at 0.10 s; without friction it runs to the end. The
+     * turns lie side by side along the rod, so these contacts carry little
+     * load and their friction little force. */
     double q[3] = {cg[k].pos[0], cg[k].pos[1], cg[k].pos[2]};
     lp_mb_closest_on_segment(a, b, q, p);
-    if (add_contact(s, &cg[k], p, axis, i, j, s->seg[j], s->sc->mu, 1, x->err) != LP_OK)
+    if (add_contact(s, &cg[k], p, axis, i, j, s->seg[j], 0.0, 1, x->err) != LP_OK)
       x->failed = 1;
   }
 }

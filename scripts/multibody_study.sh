@@ -139,7 +139,15 @@ for section in $sections; do
     mode3d)
       echo "### The 3D mode (multibody.planar = false: the string may leave the plane and"
       echo "spiral along the rod, segment self-collision on)"
+      echo
+      echo "String-on-string contacts are frictionless (with friction, as dContactApprox1"
+      echo "coefficients, the 3 pi helix blew up at 0.10 s)."
       run_cases "capstan cases, N = 120, 3D" capstan_pi capstan_3pi -- multibody.segments=120 multibody.planar=false
+      echo
+      echo "#### The looping run in 3D (M/m = 7.88, defaults otherwise)"
+      echo
+      loop_header
+      "$study" loop 7.88 multibody.planar=false 2>&1 | tail -1
       ;;
     defaults)
       echo "### The analytic cases with the default configuration"
