@@ -17,7 +17,8 @@ lp_test(test_initial_step)
 add_test(NAME reduced.initial_step_vs_scipy COMMAND test_initial_step
          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/initial_step_scipy.csv)
 lp_test(test_reduced_analytic)
-add_test(NAME reduced.analytic_limits COMMAND test_reduced_analytic)
+add_test(NAME reduced.analytic_limits COMMAND test_reduced_analytic cvode)
+add_test(NAME reduced.analytic_limits_arkode_dp COMMAND test_reduced_analytic arkode-dp)
 
 # Bad input: exit 2, a message naming file, line and key, and no output file.
 set(LP $<TARGET_FILE:lp>)

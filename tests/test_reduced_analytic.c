@@ -5,7 +5,8 @@
  *   period from the complete elliptic integral;
  * - corrected from theta0 = 0 (wrap pi): Atwood g (M - m)/(M + m) at mu = 0 and
  *   the capstan g (M - m e^{mu pi})/(M + m e^{mu pi}) at mu > 0;
- * - the holding ratio e^{mu_static pi} is the exact boundary of stick and slip. */
+ * - the holding ratio e^{mu_static pi} is the exact boundary of stick and slip.
+ * Run once per integrator: `test_reduced_analytic [cvode|cvode-bdf|arkode-dp]`. */
 #include <stdio.h>
 #include <string.h>
 
@@ -13,13 +14,16 @@
 #include "test_util.h"
 
 static lp_reduced_workspace ws;
+static lp_method method = LP_METHOD_CVODE;
 
 static int run(const lp_scenario *sc, lp_traj *tr, lp_run_summary *sum) {
   lp_error err;
   lp_error_clear(&err);
   if (tr && lp_reduced_traj_init(tr, &err))
     return -1;
-  int rc = lp_reduced_run(&ws, sc, tr, sum, &err);
+  lp_scenario with_method = *sc;
+  with_method.reduced.method = method;
+  int rc = lp_reduced_run(&ws, &with_method, tr, sum, &err);
   if (rc)
     fprintf(stderr, "run failed: %s\n", err.msg);
   return rc;
@@ -173,9 +177,21 @@ static void mu_zero_printed_is_an_error(void) {
   EXPECT(rc == 3 && strstr(err.msg, "0/0"), "printed eq. 21 at mu = 0: rc %d, '%s'", rc, err.msg);
 }
 
-int main(void) {
+int main(int argc, char **argv) {
   lp_error err;
   lp_error_clear(&err);
+  if (argc > 1) {
+    int known = 0;
+    for (lp_method m = LP_METHOD_CVODE; m <= LP_METHOD_ARKODE_DP; m++)
+      if (strcmp(argv[1], lp_method_name(m)) == 0) {
+        method = m;
+        known = 1;
+      }
+    if (!known) {
+      fprintf(stderr, "test_reduced_analytic: unknown method %s\n", argv[1]);
+      return 2;
+    }
+  }
   if (lp_reduced_workspace_init(&ws, &err))
     return 1;
   angular_momentum_at_zero_g();
