@@ -66,25 +66,31 @@ static inline double heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode,
   double theta = s[LP_THETA];
   double sigma = lp_wrap_angle(theta);
   double tr_static = static_light_tension(p, s, cos_theta); /* m g cos(theta) + m l omega^2 */
-  double a;
+  double a, tr;
   if (mode == LP_HEAVY_STUCK) {
     a = 0;
+    tr = tr_static;
   } else {
+    /* tr = tr_static - m a (eq. 18) with a substituted, so that it does not
+     * cancel to exactly 0 once m e^{mu sigma} dwarfs M (a large wrap): an
+     * exact zero there, at two nearby times, stalled SUNDIALS' rootfinding. */
     double mu = lp_effective_mu(p, mode);
     double e = exp(mu * sigma);
     if (p->sw.mu_divided_out) {
       /* eq. 19 divided through by mu: the string's inertia term becomes
        * lambda r sigma (e^{mu sigma} - 1)/(mu sigma), finite at mu = 0. */
-      double den = p->M + p->m * e + p->lambda * p->r * sigma * lp_expm1_ratio(mu * sigma);
+      double inertia = p->lambda * p->r * sigma * lp_expm1_ratio(mu * sigma);
+      double den = p->M + p->m * e + inertia;
       a = (tr_static * e - p->M * p->g) / den;
+      tr = (tr_static * (p->M + inertia) + p->m * p->M * p->g) / den;
     } else {
       /* As printed (eq. 21): 0/0 at mu = 0. */
-      double num = mu * tr_static * e - mu * p->M * p->g;
-      double den = p->M * mu + p->lambda * p->r * e - p->lambda * p->r + p->m * mu * e;
-      a = num / den;
+      double inertia = p->lambda * p->r * (e - 1);
+      double den = p->M * mu + inertia + p->m * mu * e;
+      a = (mu * tr_static * e - mu * p->M * p->g) / den;
+      tr = (tr_static * (p->M * mu + inertia) + p->m * mu * p->M * p->g) / den;
     }
   }
-  double tr = tr_static - p->m * a; /* eq. 18 */
   if (tension_light)
     *tension_light = tr;
   if (tension_heavy)
