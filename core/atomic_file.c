@@ -1,9 +1,12 @@
 #include "atomic_file.h"
 
 #include <errno.h>
+#include <pthread.h>
 #include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 /* Open temporaries, so that an interrupted run can remove them. */
@@ -23,7 +26,27 @@ static void track(lp_atomic_file *f, int add) {
   }
 }
 
+/* mkstemp creates its file 0600; the output should get what fopen would
+ * give it, 0666 less the umask. The umask is read from /proc (Linux): setting
+ * it to read it back would race with threads that create files. */
+static mode_t output_mode = 0644;
+static pthread_once_t mode_once = PTHREAD_ONCE_INIT;
+
+static void read_umask(void) {
+  FILE *st = fopen("/proc/self/status", "r");
+  char line[256];
+  unsigned mask;
+  while (st && fgets(line, sizeof line, st))
+    if (sscanf(line, "Umask: %o", &mask) == 1) {
+      output_mode = (mode_t)(0666 & ~mask);
+      break;
+    }
+  if (st)
+    fclose(st);
+}
+
 int lp_atomic_open(lp_atomic_file *f, const char *path, lp_error *err) {
+  pthread_once(&mode_once, read_umask);
   memset(f, 0, sizeof *f);
   if (strlen(path) >= sizeof f->path)
     return lp_fail(err, LP_BAD_INPUT, "%s: output path too long", path);
@@ -32,6 +55,12 @@ int lp_atomic_open(lp_atomic_file *f, const char *path, lp_error *err) {
   int fd = mkstemp(f->tmp_path);
   if (fd < 0)
     return lp_fail(err, LP_BAD_INPUT, "%s: cannot write output: %s", path, strerror(errno));
+  if (fchmod(fd, output_mode) != 0) {
+    int e = errno;
+    close(fd);
+    unlink(f->tmp_path);
+    return lp_fail(err, LP_BAD_INPUT, "%s: cannot write output: %s", path, strerror(e));
+  }
   f->fp = fdopen(fd, "w");
   if (!f->fp) {
     int e = errno;

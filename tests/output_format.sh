@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # lp reduced writes DESIGN.md's trajectory columns in order and a JSON summary
-# that a JSON parser (python3's) accepts, with the drop equal to the CSV's.
+# that a JSON parser (python3's) accepts, with the drop equal to the CSV's,
+# and the file permissions fopen would give (0666 less the umask).
 set -eu
 lp=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cd "$dir"
+umask 027
 "$lp" reduced --out t.csv --json s.json > /dev/null
+mode=$(stat -c %a t.csv)
+[ "$mode" = 640 ] || { echo "FAIL t.csv has mode $mode, want 640 (0666 less umask 027)"; exit 1; }
+echo "ok   output mode 640 under umask 027, as fopen would give"
 header=$(head -1 t.csv | tr -d '"')
 want="t,heavy_y,heavy_vy,light_x,light_y,theta,theta_dot,free_length,wrap_angle,tension_heavy"
 case $header in
