@@ -6,7 +6,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include "atomic_file.h"
 
 /* Colour-blind-safe palette (Okabe-Ito), index 1..8; 15 is the ink. */
 static const int palette[9][3] = {{255, 255, 255}, {0, 114, 178},   {213, 94, 0},
@@ -149,6 +152,12 @@ static int plot_begin(const char *path, char *tmp, size_t n, int width, int heig
   int fd = mkstemp(tmp);
   if (fd < 0)
     return lp_fail(err, LP_BAD_INPUT, "%s: cannot write plot: %s", path, strerror(errno));
+  if (fchmod(fd, lp_output_mode()) != 0) { /* PLplot reopens it, keeping the mode */
+    int e = errno;
+    close(fd);
+    unlink(tmp);
+    return lp_fail(err, LP_BAD_INPUT, "%s: cannot write plot: %s", path, strerror(e));
+  }
   close(fd);
   plsdev("pngcairo");
   plsfnam(tmp);

@@ -45,8 +45,12 @@ static void read_umask(void) {
     fclose(st);
 }
 
-int lp_atomic_open(lp_atomic_file *f, const char *path, lp_error *err) {
+mode_t lp_output_mode(void) {
   pthread_once(&mode_once, read_umask);
+  return output_mode;
+}
+
+int lp_atomic_open(lp_atomic_file *f, const char *path, lp_error *err) {
   memset(f, 0, sizeof *f);
   if (strlen(path) >= sizeof f->path)
     return lp_fail(err, LP_BAD_INPUT, "%s: output path too long", path);
@@ -55,7 +59,7 @@ int lp_atomic_open(lp_atomic_file *f, const char *path, lp_error *err) {
   int fd = mkstemp(f->tmp_path);
   if (fd < 0)
     return lp_fail(err, LP_BAD_INPUT, "%s: cannot write output: %s", path, strerror(errno));
-  if (fchmod(fd, output_mode) != 0) {
+  if (fchmod(fd, lp_output_mode()) != 0) {
     int e = errno;
     close(fd);
     unlink(f->tmp_path);

@@ -4,6 +4,7 @@
 #define LP_ATOMIC_FILE_H
 
 #include <stdio.h>
+#include <sys/types.h>
 
 #include "lp_error.h"
 
@@ -14,6 +15,8 @@ typedef struct lp_atomic_file {
 } lp_atomic_file;
 
 int lp_atomic_open(lp_atomic_file *f, const char *path, lp_error *err);
+/* The permissions of an output file: 0666 less the umask, as fopen gives. */
+mode_t lp_output_mode(void);
 /* Flushes, syncs, closes and renames; on any failure removes the temporary. */
 int lp_atomic_commit(lp_atomic_file *f, lp_error *err);
 void lp_atomic_abort(lp_atomic_file *f);

@@ -9,9 +9,12 @@ trap 'rm -rf "$dir"' EXIT
 cd "$dir"
 umask 027
 "$lp" reduced --out t.csv --json s.json > /dev/null
-mode=$(stat -c %a t.csv)
-[ "$mode" = 640 ] || { echo "FAIL t.csv has mode $mode, want 640 (0666 less umask 027)"; exit 1; }
-echo "ok   output mode 640 under umask 027, as fopen would give"
+"$lp" compare t.csv t.csv --plot p.png > /dev/null
+for f in t.csv s.json p.png; do
+  mode=$(stat -c %a "$f")
+  [ "$mode" = 640 ] || { echo "FAIL $f has mode $mode, want 640 (0666 less umask 027)"; exit 1; }
+done
+echo "ok   output modes 640 under umask 027 (csv, json, png), as fopen would give"
 header=$(head -1 t.csv | tr -d '"')
 want="t,heavy_y,heavy_vy,light_x,light_y,theta,theta_dot,free_length,wrap_angle,tension_heavy"
 case $header in
