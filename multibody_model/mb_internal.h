@@ -12,6 +12,7 @@
 #ifndef LP_MB_INTERNAL_H
 #define LP_MB_INTERNAL_H
 
+#include <math.h>
 #include <ode/ode.h>
 
 #include "scenario.h"
@@ -131,11 +132,17 @@ typedef struct mb_sim {
   /* Constraint impulse through the heavy and light end joints since the last
    * output row (N s), and the time it spans (s): their ratio is the mean
    * tension over the row's interval, without the segments' fast oscillation,
-   * which the instantaneous joint force carries. */
-  double impulse_heavy[3], impulse_light[3], impulse_time;
+   * which the instantaneous joint force carries. Zeroed after each row. */
+  struct {
+    double heavy[3], light[3], time;
+  } impulse;
   long lcp_messages;
   double heavy_y0;
 } mb_sim;
+
+static inline double mb_norm3(const double *v) {
+  return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
 
 /* mb_chain.c */
 int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err);

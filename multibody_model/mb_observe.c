@@ -171,8 +171,7 @@ void mb_observe(const mb_sim *s, double theta_near, mb_obs *o) {
     o->free_length = s->sc->string_length;
     o->wrap = 0;
   }
-  const double *f = s->joint_total[0];
-  o->tension_heavy = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+  o->tension_heavy = mb_norm3(s->joint_total[0]);
   o->energy = mb_total_energy(s);
   o->stretch = mb_stretch(s);
 }

@@ -85,10 +85,10 @@ int mb_step(mb_sim *s, double t, double h, lp_error *err) {
                    t);
   update_joint_totals(s);
   for (int i = 0; i < 3; i++) {
-    s->impulse_heavy[i] += s->joint_total[0][i] * h;
-    s->impulse_light[i] += s->joint_total[s->n][6 + i] * h;
+    s->impulse.heavy[i] += s->joint_total[0][i] * h;
+    s->impulse.light[i] += s->joint_total[s->n][6 + i] * h;
   }
-  s->impulse_time += h;
+  s->impulse.time += h;
   if (c->planar) {
     for (int i = 0; i < s->n; i++)
       project_planar(s->seg[i]);
@@ -116,7 +116,7 @@ double mb_peak_tension(const mb_sim *s) {
   double peak = 0;
   for (int k = 0; k <= s->n; k++) {
     const dReal *f = s->jfb[k].f1;
-    peak = fmax(peak, sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
+    peak = fmax(peak, mb_norm3(f));
   }
   return peak;
 }

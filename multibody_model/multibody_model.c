@@ -59,15 +59,13 @@ static double now_seconds(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static double norm3(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-
 /* Impulse over time since the last row; at release, the force itself. */
 static double mean_force(const double impulse[3], double time, double instant) {
-  return time > 0 ? norm3(impulse) / time : instant;
+  return time > 0 ? mb_norm3(impulse) / time : instant;
 }
 
 static int record(lp_traj *traj, const mb_sim *s, double t, const mb_obs *o, lp_error *err) {
-  double tl = norm3(&s->joint_total[s->n][6]);
+  double tl = mb_norm3(&s->joint_total[s->n][6]);
   double row[LP_NREQUIRED + NEXTRA] = {
       t,
       o->heavy_y,
@@ -78,13 +76,13 @@ static int record(lp_traj *traj, const mb_sim *s, double t, const mb_obs *o, lp_
       o->theta_dot,
       o->free_length,
       o->wrap,
-      mean_force(s->impulse_heavy, s->impulse_time, o->tension_heavy),
+      mean_force(s->impulse.heavy, s->impulse.time, o->tension_heavy),
       o->energy,
       s->friction_work,
       o->stretch,
       (double)o->contacts,
       o->max_depth,
-      mean_force(s->impulse_light, s->impulse_time, tl),
+      mean_force(s->impulse.light, s->impulse.time, tl),
       o->tension_heavy,
       tl,
   };
@@ -204,9 +202,7 @@ int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, 
       track(&tk, t, &o);
       if (traj && (rc = record(traj, &s, t, &o, err)) != LP_OK)
         goto done;
-      memset(s.impulse_heavy, 0, sizeof s.impulse_heavy);
-      memset(s.impulse_light, 0, sizeof s.impulse_light);
-      s.impulse_time = 0;
+      memset(&s.impulse, 0, sizeof s.impulse);
       while ((double)k_out * sc->output_dt <= t + 1e-9 * c->dt)
         k_out++;
       if (o.contacts > 0 && o.free_length < s.geo.seg_len) {
