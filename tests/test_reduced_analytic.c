@@ -167,6 +167,30 @@ static void holding_boundary(void) {
          sum.final_drop);
 }
 
+/* Eq. 18 with eq. 21 in it, for a massless string: T_light = M (T_static + m g)
+ * / (M + m e^{mu sigma}). At a wrap where m e^{mu sigma} is 1e17 times M the
+ * difference T_static - m a cancels to rounding; the tension must keep the
+ * closed form (an exact 0 there stalled SUNDIALS' rootfinding). */
+static void light_tension_at_large_wrap(void) {
+  const char *presets[] = {"reduced.preset=paper", "reduced.preset=corrected"};
+  for (int k = 0; k < 2; k++) {
+    lp_scenario sc;
+    test_scenario(&sc, LP_BASE_EXPERIMENT, 4, presets[k], "string.mass=0",
+                  "string.linear_density=0", "rod.mu=1");
+    lp_reduced_params p;
+    lp_reduced_params_from(&sc, &p);
+    double sigma = 45, theta = sigma - M_PI;
+    double state[LP_REDUCED_NSTATE] = {theta, 3.0, 0.0, 0.0};
+    double t_static = lp_static_light_tension(&p, state), t_light;
+    lp_heavy_accel(&p, LP_HEAVY_SLIP_DOWN, state, &t_light, NULL);
+    double e = exp(p.mu * sigma);
+    char what[96];
+    snprintf(what, sizeof what, "%s: T_light at sigma = 45, m e^{mu sigma} / M = %.1e",
+             presets[k] + 15, p.m * e / p.M);
+    EXPECT_REL(t_light, p.M * (t_static + p.m * p.g) / (p.M + p.m * e), 1e-12, what);
+  }
+}
+
 static void mu_zero_printed_is_an_error(void) {
   lp_scenario sc;
   lp_run_summary sum;
@@ -199,6 +223,7 @@ int main(int argc, char **argv) {
   pendulum(2.0, 1);
   atwood_and_capstan();
   holding_boundary();
+  light_tension_at_large_wrap();
   mu_zero_printed_is_an_error();
   lp_reduced_workspace_free(&ws);
   return test_finish("test_reduced_analytic");
