@@ -15,6 +15,7 @@ static const char *const friction_names[] = {"fixed", "slip", NULL};
 static const char *const solver_names[] = {"quick", "step", NULL};
 static const char *const mb_friction_names[] = {"lagged", "approx1", NULL};
 static const char *const mb_contact_names[] = {"surface", "axis", "joint", NULL};
+static const char *const mb_chain_names[] = {"capsules", "beads", NULL};
 
 #define OFF(field) offsetof(lp_scenario, field)
 
@@ -66,6 +67,9 @@ static const lp_key_def keys[] = {
     {"reduced", "max_steps", LP_KEY_LONG, OFF(reduced.max_steps), NULL,
      "integrator step budget per output interval"},
     {"multibody", "segments", LP_KEY_INT, OFF(multibody.segments), NULL, "capsules in the string"},
+    {"multibody", "chain", LP_KEY_ENUM, OFF(multibody.chain), mb_chain_names,
+     "capsules (capsule bodies, ball joints) | beads (their mass at the joints, double-ball "
+     "links)"},
     {"multibody", "dt", LP_KEY_DOUBLE, OFF(multibody.dt), NULL, "fixed step, s"},
     {"multibody", "solver", LP_KEY_ENUM, OFF(multibody.solver), solver_names,
      "quick (dWorldQuickStep) | step (dWorldStep)"},
@@ -175,6 +179,7 @@ static void defaults_common(lp_scenario *sc) {
   rc->max_steps = 500000;
   lp_multibody_config *mb = &sc->multibody;
   mb->segments = 200;
+  mb->chain = LP_MB_CHAIN_BEADS;
   mb->dt = 4e-5;
   mb->solver = LP_MB_STEP;
   mb->iterations = 100;
@@ -505,6 +510,12 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
   RULE(mb->segments >= 2, "multibody", "segments", "segments must be >= 2 (got %d)", mb->segments);
   RULE(mb->segments <= 100000, "multibody", "segments", "segments must be <= 100000 (got %d)",
        mb->segments);
+  RULE(mb->chain != LP_MB_CHAIN_BEADS || mb->contact_point == LP_MB_CONTACT_JOINT, "multibody",
+       "chain",
+       "chain = beads needs contact_point = joint (a bead chain touches the rod at its "
+       "joints)");
+  RULE(mb->chain != LP_MB_CHAIN_BEADS || mb->planar, "multibody", "chain",
+       "chain = beads needs planar = true (3D self-contact needs the capsule bodies)");
   RULE(mb->dt > 0, "multibody", "dt", "dt must be > 0 s (got %g)", mb->dt);
   RULE(!b->for_multibody || mb->dt <= sc->output_dt, "multibody", "dt",
        "dt %g s is larger than output_dt %g s", mb->dt, sc->output_dt);

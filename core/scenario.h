@@ -48,10 +48,15 @@ typedef enum { LP_MB_FRICTION_LAGGED, LP_MB_FRICTION_APPROX1 } lp_mb_friction;
  * surface, that point moved onto the segment's axis, or the segments' joints
  * (the capsules' end-cap centres, a polygon inscribed in the wrap). */
 typedef enum { LP_MB_CONTACT_SURFACE, LP_MB_CONTACT_AXIS, LP_MB_CONTACT_JOINT } lp_mb_contact_point;
+/* How the string's mass is carried: capsule bodies joined by ball joints, or
+ * the capsules' mass lumped at their joints (beads) held apart by ODE's
+ * double-ball joints (a massless rigid link with a ball joint at each end). */
+typedef enum { LP_MB_CHAIN_CAPSULES, LP_MB_CHAIN_BEADS } lp_mb_chain;
 
 /* Multibody settings; see multibody_model/ for what each one does. */
 typedef struct lp_multibody_config {
   int segments;        /* N capsules in the string */
+  lp_mb_chain chain;   /* capsule bodies, or their mass lumped at the joints */
   double dt;           /* s, fixed step */
   lp_mb_solver solver; /* dWorldQuickStep or dWorldStep */
   int iterations;      /* QuickStep iterations */

@@ -40,18 +40,10 @@
 
 #define MAX_GEOM_CONTACTS 4
 
-static void body_point(dBodyID b, double lx, double out[3]) {
-  dVector3 r;
-  dBodyGetRelPointPos(b, lx, 0, 0, r);
-  out[0] = r[0];
-  out[1] = r[1];
-  out[2] = r[2];
-}
-
-static void segment_ends(const mb_sim *s, int i, double a[3], double b[3]) {
-  double h = 0.5 * s->geo.seg_len;
-  body_point(s->seg[i], -h, a);
-  body_point(s->seg[i], +h, b);
+static void copy_pos(dBodyID b, double out[3]) {
+  const dReal *p = dBodyGetPosition(b);
+  for (int i = 0; i < 3; i++)
+    out[i] = p[i];
 }
 
 static void normalize3(double v[3]) {
@@ -123,19 +115,11 @@ static int add_contact(mb_sim *s, const dContactGeom *cg, const double p[3], con
   ct.surface.mode |= dContactMu2;
   ct.surface.mu2 = c->planar ? 0 : ct.surface.mu;
   mc->joint = dJointCreateContact(s->world, s->contact_group, &ct);
-  dJointAttach(mc->joint, s->seg[seg], b2);
+  dJointAttach(mc->joint, s->cap_body[seg], b2);
   memset(&mc->fb, 0, sizeof mc->fb);
   mc->preload = 0;
   s->ncontacts++;
   return LP_OK;
-}
-
-/* Segment i's axis direction. */
-static void seg_axis(const mb_sim *s, int i, double out[3]) {
-  const dReal *R = dBodyGetRotation(s->seg[i]);
-  out[0] = R[0];
-  out[1] = R[4];
-  out[2] = R[8];
 }
 
 typedef struct self_ctx {
@@ -155,8 +139,8 @@ static void self_near(void *data, dGeomID g1, dGeomID g2) {
   int nc = dCollide(g1, g2, MAX_GEOM_CONTACTS, cg, sizeof cg[0]);
   mb_sim *s = x->s;
   double a[3], b[3], axis[3], p[3];
-  segment_ends(s, i, a, b);
-  seg_axis(s, i, axis);
+  mb_segment_ends(s, i, a, b);
+  mb_segment_axis(s, i, axis);
   for (int k = 0; k < nc; k++) {
     /* String on string: frictionless. With mu as a dContactApprox1
      * coefficient (no lagged history is kept for segment pairs) the 3 pi
@@ -184,7 +168,11 @@ int mb_collide(mb_sim *s, lp_error *err) {
     const double reach =
         s->geo.r_rod + s->geo.r_string + 0.5 * s->geo.seg_len + c->contact_margin + 1e-4;
     for (int i = 0; i < n; i++) {
-      const dReal *pc = dBodyGetPosition(s->seg[i]);
+      double pc[3];
+      if (at_joint) /* segment i's contact sphere: its joint i + 1 */
+        mb_joint_point(s, i + 1, pc);
+      else
+        copy_pos(s->seg[i], pc);
       if (pc[0] * pc[0] + pc[1] * pc[1] > reach * reach)
         continue;
       dContactGeom cg[MAX_GEOM_CONTACTS];
@@ -196,12 +184,12 @@ int mb_collide(mb_sim *s, lp_error *err) {
         for (int k = 0; k < nc; k++)
           cg[k].depth -= c->contact_margin;
       double a[3], b[3], axis[3];
-      segment_ends(s, i, a, b);
-      seg_axis(s, i, axis);
+      mb_segment_ends(s, i, a, b);
+      mb_segment_axis(s, i, axis);
       double mu_k = sc->mu, mu_s = sc->mu_static;
       if (at_joint && i + 1 < n) { /* the string's direction at the joint */
         double next[3];
-        seg_axis(s, i + 1, next);
+        mb_segment_axis(s, i + 1, next);
         if (c->polygon_friction) {
           double dot = axis[0] * next[0] + axis[1] * next[1] + axis[2] * next[2];
           double cr[3] = {axis[1] * next[2] - axis[2] * next[1],
@@ -240,7 +228,7 @@ int mb_collide(mb_sim *s, lp_error *err) {
           return err->code;
         if (s->contact_count[i] == 0) { /* kept in the segment's frame */
           dVector3 loc;
-          dBodyGetPosRelPoint(s->seg[i], p[0], p[1], p[2], loc);
+          dBodyGetPosRelPoint(s->cap_body[i], p[0], p[1], p[2], loc);
           for (int d = 0; d < 3; d++)
             s->contact_point[3 * i + d] = loc[d];
         }
@@ -273,8 +261,8 @@ void mb_contacts_warm_start(mb_sim *s) {
       continue;
     double f = a * s->normal_prev[mc->seg] / s->contact_count[mc->seg];
     mc->preload = f;
-    dBodyAddForceAtPos(s->seg[mc->seg], f * mc->normal[0], f * mc->normal[1], f * mc->normal[2],
-                       mc->pos[0], mc->pos[1], mc->pos[2]);
+    dBodyAddForceAtPos(s->cap_body[mc->seg], f * mc->normal[0], f * mc->normal[1],
+                       f * mc->normal[2], mc->pos[0], mc->pos[1], mc->pos[2]);
   }
 }
 
@@ -294,7 +282,7 @@ void mb_contacts_after_step(mb_sim *s, double dt) {
     double ft[3] = {f[0] - fr * mc->normal[0], f[1] - fr * mc->normal[1],
                     f[2] - fr * mc->normal[2]};
     dVector3 v;
-    dBodyGetPointVel(s->seg[mc->seg], mc->pos[0], mc->pos[1], mc->pos[2], v);
+    dBodyGetPointVel(s->cap_body[mc->seg], mc->pos[0], mc->pos[1], mc->pos[2], v);
     double vn = v[0] * mc->normal[0] + v[1] * mc->normal[1] + v[2] * mc->normal[2];
     double vt[3] = {v[0] - vn * mc->normal[0], v[1] - vn * mc->normal[1],
                     v[2] - vn * mc->normal[2]};

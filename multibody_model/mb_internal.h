@@ -1,6 +1,9 @@
 /* Internals of the multibody model, shared by its files:
  *   mb_release.c  the release drape (pure geometry: joint points of the chain)
- *   mb_chain.c    the ODE world: capsule segments, ball joints, bobs, rod
+ *   mb_chain.c    the ODE world: bobs, rod, the chain's accessors; capsule
+ *                 segments and ball joints (chain = capsules)
+ *   mb_chain_beads.c  chain = beads: the segments' mass at the joints, held
+ *                 apart by double-ball links
  *   mb_contact.c  string-rod (and, in 3D, string-string) contacts, Coulomb caps
  *   mb_step.c     one time step: warm start, solver, planar projection, checks
  *   mb_observe.c  observables: theta, wrap angle, free length, energy, stretch
@@ -110,10 +113,15 @@ typedef struct mb_sim {
    * world in the process, and sweeps step worlds on several threads. */
   dThreadingImplementationID threading;
   dBodyID heavy, light;
-  dBodyID *seg;      /* n */
-  dGeomID *seg_geom; /* n */
+  dBodyID *seg;      /* capsules: n segment bodies */
+  dBodyID *node;     /* beads: n + 1 joint bodies, node[0] heavy, node[n] light */
+  dBodyID *cap_body; /* n: the body carrying segment i's contact sphere at joint i+1 */
+  dBodyID *body;     /* every body, bobs included */
+  int nbodies;
+  dGeomID *seg_geom; /* capsules: n */
   dGeomID *cap_geom; /* n, joint-contact mode: sphere at segment i's joint i+1 */
-  dJointID *joint;   /* n + 1 ball joints */
+  dJointID *joint;   /* capsules: n + 1 ball joints; beads: n double-ball links */
+  int njoints;
   dJointFeedback *jfb;
   double (*joint_total)[12]; /* f1 t1 f2 t2 of each joint, last step (warm start) */
   dGeomID rod;
@@ -147,6 +155,18 @@ static inline double mb_norm3(const double *v) {
 /* mb_chain.c */
 int mb_sim_create(mb_sim *s, const lp_scenario *sc, lp_error *err);
 void mb_sim_destroy(mb_sim *s);
+/* Joint k's point (0: the heavy bob, n: the light bob), segment i's ends
+ * (joints i and i + 1) and unit direction, whichever the chain. */
+void mb_joint_point(const mb_sim *s, int k, double out[3]);
+void mb_segment_ends(const mb_sim *s, int i, double a[3], double b[3]);
+void mb_segment_axis(const mb_sim *s, int i, double out[3]);
+/* Joint j's anchor on each of its bodies (a ball joint's two coinciding
+ * points; a link's two ends). */
+void mb_joint_anchors(const mb_sim *s, int j, double a1[3], double a2[3]);
+/* A sphere bob of this mass at p, attached at its centre. */
+dBodyID mb_make_bob(dWorldID w, const double p[3], double mass);
+/* mb_chain_beads.c: the bead chain's bodies and links at the release points. */
+int mb_build_beads(mb_sim *s, double (*pts)[3], lp_error *err);
 
 /* mb_contact.c: collides and creates this step's contact joints. */
 int mb_collide(mb_sim *s, lp_error *err);

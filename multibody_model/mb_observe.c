@@ -24,22 +24,21 @@ static double body_energy(dBodyID b, double g) {
 
 double mb_total_energy(const mb_sim *s) {
   double g = s->sc->g, e = 0;
-  for (int i = 0; i < s->n; i++)
-    e += body_energy(s->seg[i], g);
-  e += body_energy(s->light, g);
-  if (!s->cfg.heavy_fixed)
-    e += body_energy(s->heavy, g);
+  for (int i = 0; i < s->nbodies; i++)
+    if (!(s->cfg.heavy_fixed && s->body[i] == s->heavy))
+      e += body_energy(s->body[i], g);
   return e;
 }
 
 double mb_stretch(const mb_sim *s) {
+  /* A ball joint's gap is the distance between its two anchors; a link's,
+   * how far its length is from the segment's. */
   double sum = 0;
-  for (int k = 0; k <= s->n; k++) {
-    dVector3 a, b;
-    dJointGetBallAnchor(s->joint[k], a);
-    dJointGetBallAnchor2(s->joint[k], b);
-    double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-    sum += sqrt(dx * dx + dy * dy + dz * dz);
+  for (int k = 0; k < s->njoints; k++) {
+    double a[3], b[3];
+    mb_joint_anchors(s, k, a, b);
+    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    sum += s->node ? fabs(mb_norm3(d) - s->geo.seg_len) : mb_norm3(d);
   }
   return sum;
 }
@@ -53,15 +52,15 @@ static int body_nonfinite(dBodyID b) {
 }
 
 int mb_state_nonfinite(const mb_sim *s) {
-  for (int i = 0; i < s->n; i++)
-    if (body_nonfinite(s->seg[i]))
+  for (int i = 0; i < s->nbodies; i++)
+    if (body_nonfinite(s->body[i]))
       return 1;
-  return body_nonfinite(s->light) || body_nonfinite(s->heavy);
+  return 0;
 }
 
 static void joint_point(const mb_sim *s, int k, double out[2]) {
-  dVector3 a;
-  dJointGetBallAnchor(s->joint[k], a);
+  double a[3];
+  mb_joint_point(s, k, a);
   out[0] = a[0];
   out[1] = a[1];
 }
@@ -90,7 +89,7 @@ static double polyline_turn(double (*pts)[2], int np, double eps) {
 static void contact_point_now(const mb_sim *s, int i, double out[3]) {
   const double *l = &s->contact_point[3 * i];
   dVector3 w;
-  dBodyGetRelPointPos(s->seg[i], l[0], l[1], l[2], w);
+  dBodyGetRelPointPos(s->cap_body[i], l[0], l[1], l[2], w);
   for (int d = 0; d < 3; d++)
     out[d] = w[d];
 }
@@ -126,8 +125,8 @@ void mb_observe(const mb_sim *s, double theta_near, mb_obs *o) {
     o->theta_dot = lp_mb_theta_rate(r, v);
     /* Along the chain: from the contact point to the segment's light end,
      * then the whole segments beyond it. */
-    dVector3 e;
-    dJointGetBallAnchor(s->joint[last + 1], e);
+    double e[3];
+    mb_joint_point(s, last + 1, e);
     double dx = e[0] - pc[0], dy = e[1] - pc[1], dz = e[2] - pc[2];
     o->free_length = sqrt(dx * dx + dy * dy + dz * dz) + s->geo.seg_len * (n - 1 - last);
     /* Wrap: turning of the string from the heavy bob to the light bob through

@@ -14,12 +14,11 @@
  * step's feedback torques instead would keep the previous lever arms, a
  * spurious torque that spins the light segments.) */
 static void apply_warm_start(mb_sim *s) {
-  for (int k = 0; k <= s->n; k++) {
+  for (int k = 0; k < s->njoints; k++) {
     const double *f = s->joint_total[k];
     dBodyID b1 = dJointGetBody(s->joint[k], 0), b2 = dJointGetBody(s->joint[k], 1);
-    dVector3 a1, a2;
-    dJointGetBallAnchor(s->joint[k], a1);
-    dJointGetBallAnchor2(s->joint[k], a2);
+    double a1[3], a2[3];
+    mb_joint_anchors(s, k, a1, a2);
     if (b1 && !dBodyIsKinematic(b1))
       dBodyAddForceAtPos(b1, f[0], f[1], f[2], a1[0], a1[1], a1[2]);
     if (b2 && !dBodyIsKinematic(b2))
@@ -29,7 +28,7 @@ static void apply_warm_start(mb_sim *s) {
 
 static void update_joint_totals(mb_sim *s) {
   int warm = s->cfg.warm_start;
-  for (int k = 0; k <= s->n; k++) {
+  for (int k = 0; k < s->njoints; k++) {
     const dJointFeedback *fb = &s->jfb[k];
     double *t = s->joint_total[k];
     const dReal *src[4] = {fb->f1, fb->t1, fb->f2, fb->t2};
@@ -86,15 +85,13 @@ int mb_step(mb_sim *s, double t, double h, lp_error *err) {
   update_joint_totals(s);
   for (int i = 0; i < 3; i++) {
     s->impulse.heavy[i] += s->joint_total[0][i] * h;
-    s->impulse.light[i] += s->joint_total[s->n][6 + i] * h;
+    s->impulse.light[i] += s->joint_total[s->njoints - 1][6 + i] * h;
   }
   s->impulse.time += h;
   if (c->planar) {
-    for (int i = 0; i < s->n; i++)
-      project_planar(s->seg[i]);
-    project_planar(s->light);
-    if (!c->heavy_fixed)
-      project_planar(s->heavy);
+    for (int i = 0; i < s->nbodies; i++)
+      if (!(c->heavy_fixed && s->body[i] == s->heavy))
+        project_planar(s->body[i]);
   }
   mb_contacts_after_step(s, h);
   double t1 = t + h;
@@ -114,7 +111,7 @@ int mb_step(mb_sim *s, double t, double h, lp_error *err) {
 
 double mb_peak_tension(const mb_sim *s) {
   double peak = 0;
-  for (int k = 0; k <= s->n; k++) {
+  for (int k = 0; k < s->njoints; k++) {
     const dReal *f = s->jfb[k].f1;
     peak = fmax(peak, mb_norm3(f));
   }

@@ -65,7 +65,7 @@ static double mean_force(const double impulse[3], double time, double instant) {
 }
 
 static int record(lp_traj *traj, const mb_sim *s, double t, const mb_obs *o, lp_error *err) {
-  double tl = mb_norm3(&s->joint_total[s->n][6]);
+  double tl = mb_norm3(&s->joint_total[s->njoints - 1][6]);
   double row[LP_NREQUIRED + NEXTRA] = {
       t,
       o->heavy_y,

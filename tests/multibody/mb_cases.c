@@ -224,21 +224,26 @@ int mbc_capstan(const mbc_config *cfg, int turns_extra, mbc_result *r) {
                     mbc_capstan_accel(M, m, mu, sigma, G_STD), 0.03, 0.12, r);
 }
 
-/* Mean of a column over the rows with t in (t1, t2]; NAN without rows. The
- * tension columns are impulse over each row's interval, so with equal
- * intervals this is the impulse over (t1, t2] divided by its length. */
+/* Hann-weighted mean of a column over the rows with t in (t1, t2]; NAN
+ * without rows. The tension columns are impulse over each row's interval, and
+ * their plain mean over a window is M (g - (v(t2) - v(t1)) / (t2 - t1)) for
+ * the heavy bob: it carries the bob's velocity ripple (the chordal jerks,
+ * 3 mm/s rms in the Atwood case) at the two ends of the window, up to 6% of
+ * the tension there. A weight that falls to zero at both ends turns those two
+ * samples into a weighted mean of the whole velocity record. */
 static double window_mean(const lp_traj *tr, const char *column, double t1, double t2) {
   int ct = lp_traj_column(tr, "t"), cy = lp_traj_column(tr, column);
-  double sum = 0;
-  int n = 0;
+  double sum = 0, wsum = 0;
   for (size_t i = 0; ct >= 0 && cy >= 0 && i < tr->nrows; i++) {
     double t = lp_traj_at(tr, i, (size_t)ct);
     if (t > t1 + 1e-12 && t <= t2 + 1e-12) {
-      sum += lp_traj_at(tr, i, (size_t)cy);
-      n++;
+      double w = sin(M_PI * (t - t1) / (t2 - t1));
+      w *= w;
+      sum += w * lp_traj_at(tr, i, (size_t)cy);
+      wsum += w;
     }
   }
-  return n ? sum / n : NAN;
+  return wsum > 0 ? sum / wsum : NAN;
 }
 
 /* Runs a drape case and returns the window means of the two end tensions. */
@@ -273,8 +278,8 @@ int mbc_atwood_tension(const mbc_config *cfg, mbc_result *r) {
   r->expected = 2 * m * M * G_STD / (m + M);
   r->measured = th;
   snprintf(r->note, sizeof r->note,
-           "2 m M g/(m + M), M/m = 7.88, wrap pi, mu = 0: tension_heavy (interval means) over "
-           "0.02-0.1 s "
+           "2 m M g/(m + M), M/m = 7.88, wrap pi, mu = 0: tension_heavy (interval means, "
+           "Hann-weighted) over 0.02-0.1 s "
            "(light end %.6g N). The tension is M (g - a), a difference that turns the "
            "acceleration's error into 3.4 times as much here, hence 3%%.",
            tl);

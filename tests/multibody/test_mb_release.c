@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "mb_cases.h"
 #include "mb_internal.h"
@@ -32,10 +33,13 @@ static void check_drape(double theta0, int n, const char *contact) {
   snprintf(th, sizeof th, "release.theta0=%.17g", theta0);
   snprintf(segs, sizeof segs, "multibody.segments=%d", n);
   snprintf(cp, sizeof cp, "multibody.contact_point=%s", contact);
-  const char *sets[] = {th, segs, cp};
+  /* the drape is the chain's either way; only capsules take off-joint contacts */
+  const char *chain =
+      strcmp(contact, "joint") == 0 ? "multibody.chain=beads" : "multibody.chain=capsules";
+  const char *sets[] = {th, segs, cp, chain};
   lp_scenario sc;
   lp_error err;
-  if (mbc_scenario(&sc, sets, 3, NULL, &err) != LP_OK) {
+  if (mbc_scenario(&sc, sets, 4, NULL, &err) != LP_OK) {
     CHECK(0, "scenario rejected: %s", err.msg);
     return;
   }
