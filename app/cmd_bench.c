@@ -311,6 +311,18 @@ static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
  * and scales the string with N, free length half of it: a chain must have
  * segments shorter than the wrap's diameter and longer than the string's, and
  * no single string length admits both N = 50 and N = 400. */
+/* The size table's scenario for n segments of seg_len. */
+static void size_scenario(const lp_scenario *base, double seg_len, int n, double sim,
+                          lp_scenario *sc) {
+  *sc = *base;
+  sc->string_length = seg_len * n;
+  sc->string_mass = base->string_mass * sc->string_length / base->string_length;
+  sc->linear_density = sc->string_mass / sc->string_length;
+  sc->free_length = 0.5 * sc->string_length;
+  sc->multibody.segments = n;
+  sc->t_end = sim;
+}
+
 static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   static const int sizes[] = {50, 100, 200, 400};
   int nsizes = quick ? 2 : 4;
@@ -330,13 +342,8 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
     char note[200];
   } r[4];
   for (int k = 0; k < nsizes; k++) {
-    lp_scenario sc = base;
-    sc.string_length = seg_len * sizes[k];
-    sc.string_mass = base.string_mass * sc.string_length / base.string_length;
-    sc.linear_density = sc.string_mass / sc.string_length;
-    sc.free_length = 0.5 * sc.string_length;
-    sc.multibody.segments = sizes[k];
-    sc.t_end = sim;
+    lp_scenario sc;
+    size_scenario(&base, seg_len, sizes[k], sim, &sc);
     lp_run_summary sum;
     lp_error e;
     lp_error_clear(&e);
@@ -351,6 +358,23 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
     r[k].per_segment_step = r[k].per_step / sizes[k];
     r[k].realtime = sum.t_stop / r[k].wall;
     snprintf(r[k].note, sizeof r[k].note, "%.190s", rc ? e.msg : "");
+  }
+  /* The same default-size chain as capsule bodies with ball joints, in the
+   * same invocation: the per-step ratio is what the bead chain buys. */
+  double caps_per_step = NAN;
+  int caps_ok = 0;
+  if (!quick) {
+    lp_scenario sc;
+    size_scenario(&base, seg_len, base.multibody.segments, sim, &sc);
+    sc.multibody.chain = LP_MB_CHAIN_CAPSULES;
+    lp_run_summary sum;
+    lp_error e;
+    lp_error_clear(&e);
+    double t0 = now();
+    caps_ok = lp_multibody_run(&sc, NULL, &sum, &e) == LP_OK;
+    double wall = now() - t0;
+    double steps = lp_summary_get(&sum, "ode_steps", (double)sum.steps);
+    caps_per_step = steps > 0 ? wall / steps : NAN;
   }
   lp_run_summary full;
   lp_error e;
@@ -384,6 +408,19 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
             "\nPer-step cost from N = %d to N = %d: x%.1f for x%.0f segments, an exponent of "
             "%.2f (1 would be linear).\n",
             r[0].n, r[nsizes - 1].n, ratio, n_ratio, log(ratio) / log(n_ratio));
+  }
+  if (!quick && caps_ok) {
+    double beads_per_step = NAN;
+    for (int k = 0; k < nsizes; k++)
+      if (r[k].n == base.multibody.segments && r[k].ok)
+        beads_per_step = r[k].per_step;
+    fprintf(o,
+            "\nchain = %s is the default. The same N = %d chain as capsule bodies with ball joints "
+            "(chain = capsules, three constraint rows per joint against one per double-ball link): "
+            "%.4f ms per ODE step in the same %g s, %.1f times the bead chain's per-step cost "
+            "above.\n",
+            base.multibody.chain == LP_MB_CHAIN_BEADS ? "beads" : "capsules",
+            base.multibody.segments, 1e3 * caps_per_step, sim, caps_per_step / beads_per_step);
   }
   if (!quick) {
     if (full_rc == LP_OK)

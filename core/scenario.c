@@ -92,9 +92,9 @@ static const lp_key_def keys[] = {
     {"multibody", "contact_point", LP_KEY_ENUM, OFF(multibody.contact_point), mb_contact_names,
      "surface (ODE's capsule contact) | axis (moved onto the segment axis) | joint (end caps)"},
     {"multibody", "spin_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.spin_inertia_scale), NULL,
-     "factor on the segments' rotational inertia"},
+     "factor on the segments' rotational inertia (chain = capsules)"},
     {"multibody", "rotary_inertia_scale", LP_KEY_DOUBLE, OFF(multibody.rotary_inertia_scale), NULL,
-     "factor on the segments' inertia about their centre (bending)"},
+     "factor on the segments' inertia about their centre (bending; chain = capsules)"},
     {"multibody", "auto_substep", LP_KEY_BOOL, OFF(multibody.auto_substep), NULL,
      "split a step into substeps where the tension puts dt past the zig-zag limit"},
     {"multibody", "max_stretch", LP_KEY_DOUBLE, OFF(multibody.max_stretch), NULL,
@@ -455,6 +455,15 @@ static int reject(checker *c, const char *section, const char *name, const char 
   return lp_fail(c->err, LP_BAD_INPUT, "%s: %s", where, why);
 }
 
+/* 1 if the key was given (file or --set), not left at its default. */
+static int key_given(const checker *c, const char *section, const char *name) {
+  size_t index = 0;
+  if (!lp_key_find(section, name, &index))
+    return 0;
+  const lp_key_origin *o = &c->b->origin[index];
+  return o->from_set || o->file != NULL;
+}
+
 int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
   lp_scenario *sc = &b->sc;
   checker c = {b, err};
@@ -510,12 +519,16 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
   RULE(mb->segments >= 2, "multibody", "segments", "segments must be >= 2 (got %d)", mb->segments);
   RULE(mb->segments <= 100000, "multibody", "segments", "segments must be <= 100000 (got %d)",
        mb->segments);
+  /* A clash of two keys names the one that was given (the chain when both). */
+  const char *chain_clash = key_given(&c, "multibody", "chain") ? "chain" : NULL;
   RULE(mb->chain != LP_MB_CHAIN_BEADS || mb->contact_point == LP_MB_CONTACT_JOINT, "multibody",
-       "chain",
-       "chain = beads needs contact_point = joint (a bead chain touches the rod at its "
-       "joints)");
-  RULE(mb->chain != LP_MB_CHAIN_BEADS || mb->planar, "multibody", "chain",
-       "chain = beads needs planar = true (3D self-contact needs the capsule bodies)");
+       chain_clash ? chain_clash : "contact_point",
+       "chain = beads needs contact_point = joint (a bead chain touches the rod at its joints; "
+       "set chain = capsules for the other contact points)");
+  RULE(mb->chain != LP_MB_CHAIN_BEADS || mb->planar, "multibody",
+       chain_clash ? chain_clash : "planar",
+       "chain = beads needs planar = true (the 3D mode's segment self-contact needs chain = "
+       "capsules)");
   RULE(mb->dt > 0, "multibody", "dt", "dt must be > 0 s (got %g)", mb->dt);
   RULE(!b->for_multibody || mb->dt <= sc->output_dt, "multibody", "dt",
        "dt %g s is larger than output_dt %g s", mb->dt, sc->output_dt);

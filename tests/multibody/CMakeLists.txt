@@ -44,6 +44,12 @@ mb_case(convergence_N convergence_N_drape)
 # gives g (M - m)/(M + m) within 1%; with a fixed step the same run blows up.
 mb_case(auto_substep_atwood atwood multibody.dt=5e-4)
 mb_case(fixed_step_atwood_blows_up atwood multibody.dt=5e-4 multibody.auto_substep=false)
+# The capsule chain (capsule bodies, ball joints: the default until the bead
+# chain) keeps its own validation on the cases that differ most between the
+# two: the chordal action over the rod, the capstan, the swinging string.
+mb_case(capsules_atwood atwood multibody.chain=capsules)
+mb_case(capsules_capstan_pi capstan_pi multibody.segments=120 multibody.chain=capsules)
+mb_case(capsules_pendulum_period pendulum multibody.chain=capsules)
 set_tests_properties(multibody.fixed_step_atwood_blows_up
                      PROPERTIES PASS_REGULAR_EXPRESSION "FAIL atwood: .*exit 3.*blew up")
 
@@ -69,6 +75,11 @@ mb_bad_ini(unknown_solver "s.ini:2: \\[multibody\\] solver: 'fast' is not one of
            "[multibody]\\nsolver = fast")
 mb_bad_ini(segments_not_integer "s.ini:2: \\[multibody\\] segments: '1.5e2' is not an integer"
            "[multibody]\\nsegments = 1.5e2")
+mb_bad_ini(beads_need_planar "s.ini:2: \\[multibody\\] planar: chain = beads needs planar = true"
+           "[multibody]\\nplanar = false")
+mb_bad_ini(beads_need_joint_contacts
+           "s.ini:3: \\[multibody\\] chain: chain = beads needs contact_point = joint"
+           "[multibody]\\ncontact_point = axis\\nchain = beads")
 add_test(NAME multibody.input.set_segments
          COMMAND ${CLI_CASE} ${LP} 2 "--set multibody.segments \\(argument 3\\): segments must be >= 2"
                  --absent t.csv -- multibody --set multibody.segments=0 --out t.csv)
