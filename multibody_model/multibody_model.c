@@ -13,9 +13,10 @@
 /* tension_heavy and tension_light are the impulse through the end joint over
  * each output interval divided by it: what a force sensor averaging over
  * output_dt reads. The joint force of the row's last step (the *_instant
- * columns) carries the chain's chordal jerks over the rod, so that samples of
- * it average 11% below the Atwood tension where the interval means are within
- * 1% (tests multibody.atwood_tension, capstan_tension_ratio). */
+ * columns) carries the chain's chordal jerks over the rod: in the Atwood case
+ * its samples scatter by 100-130% of the tension (rms) and their means over
+ * 0.08 s miss it by 5-11%, where the interval means are within 2% (tests
+ * multibody.atwood_tension, capstan_tension_ratio). */
 static const char *const extra_columns[] = {"energy",
                                             "friction_work",
                                             "stretch",

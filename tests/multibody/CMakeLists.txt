@@ -27,7 +27,7 @@ mb_case(atwood atwood)
 mb_case(capstan_pi capstan_pi multibody.segments=120)
 mb_case(capstan_3pi capstan_3pi multibody.segments=120)
 # The end tensions, impulse over each output interval (the joint force at one
-# instant carries the chain's chordal jerks; its samples average 11% low).
+# instant carries the chain's chordal jerks; the means of its samples miss by 5-11%).
 mb_case(atwood_tension atwood_tension)
 mb_case(capstan_tension_ratio capstan_tension_ratio)
 mb_case(hold_below_static hold)
