@@ -1,6 +1,6 @@
 /* The multibody model's pure pieces: the release drape (geometry only, no
- * ODE), the polygon friction coefficient, the friction bound and the angle
- * helpers. Expected values from geometry and the capstan law. */
+ * ODE), both chains' bodies at release, the polygon friction coefficient, the friction bound and
+ * the angle helpers. Expected values from geometry and the capstan law. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -104,7 +104,61 @@ static void check_drape(double theta0, int n, const char *contact) {
   free(p);
 }
 
+/* Both chains at release: the bodies' masses sum to M + m + the string's mass
+ * (the bead chain lumps each segment's half at its ends, the bobs included),
+ * the joints close (no gap, no link off its length), and the bead chain's
+ * segment axes are the drape's chords. */
+static void check_chain(const char *chain) {
+  char set[64];
+  snprintf(set, sizeof set, "multibody.chain=%s", chain);
+  const char *sets[] = {set};
+  lp_scenario sc;
+  lp_error err;
+  if (mbc_scenario(&sc, sets, 1, NULL, &err) != LP_OK) {
+    CHECK(0, "scenario rejected: %s", err.msg);
+    return;
+  }
+  mb_sim s;
+  if (mb_sim_create(&s, &sc, &err) != LP_OK) {
+    CHECK(0, "%s chain not built: %s", chain, err.msg);
+    mb_sim_destroy(&s);
+    return;
+  }
+  double total = 0;
+  for (int i = 0; i < s.nbodies; i++) {
+    dMass m;
+    dBodyGetMass(s.body[i], &m);
+    total += m.mass;
+  }
+  double expected = sc.heavy_mass + sc.light_mass + lp_mb_string_mass(&sc);
+  CHECK(fabs(total / expected - 1) < 1e-13, "%s: bodies' mass %.15g, M + m + Ms %.15g", chain,
+        total, expected);
+  CHECK(mb_stretch(&s) < 1e-12, "%s: joints open by %g m at release", chain, mb_stretch(&s));
+  for (int i = 0; i < s.n; i++) {
+    double a[3], b[3], e[3];
+    mb_segment_ends(&s, i, a, b);
+    mb_segment_axis(&s, i, e);
+    double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    double len = mb_norm3(d);
+    CHECK(fabs(len - s.geo.seg_len) < 1e-12, "%s: segment %d is %.15g m, not %.15g", chain, i, len,
+          s.geo.seg_len);
+    CHECK(fabs(e[0] * d[0] + e[1] * d[1] + e[2] * d[2] - len) < 1e-12,
+          "%s: segment %d's axis is not its chord", chain, i);
+  }
+  printf("%s chain: mass %.9g kg = M + m + Ms, joints closed, segments of %.6g m\n", chain, total,
+         s.geo.seg_len);
+  mb_sim_destroy(&s);
+}
+
 int main(void) {
+  if (!dInitODE2(0)) {
+    printf("FAIL: dInitODE2\n");
+    return 1;
+  }
+  check_chain("beads");
+  check_chain("capsules");
+  dCloseODE();
+
   const double thetas[] = {-M_PI / 2, 0, 2 * M_PI};
   const int ns[] = {120, 150, 301};
   const char *modes[] = {"joint", "axis"};
