@@ -50,6 +50,10 @@ mb_case(fixed_step_atwood_blows_up atwood multibody.dt=5e-4 multibody.auto_subst
 mb_case(capsules_atwood atwood multibody.chain=capsules)
 mb_case(capsules_capstan_pi capstan_pi multibody.segments=120 multibody.chain=capsules)
 mb_case(capsules_pendulum_period pendulum multibody.chain=capsules)
+# The 3D mode (capsules, segment self-contact, both friction directions) on
+# the planar capstan case; its 3 pi helix is 3.2% off and stays in the study.
+mb_case(mode3d_capstan_pi capstan_pi multibody.segments=120 multibody.planar=false
+        multibody.chain=capsules)
 set_tests_properties(multibody.fixed_step_atwood_blows_up
                      PROPERTIES PASS_REGULAR_EXPRESSION "FAIL atwood: .*exit 3.*blew up")
 
