@@ -178,7 +178,7 @@ static void defaults_common(lp_scenario *sc) {
   rc->wound_free_length = 1e-3;
   rc->max_steps = 500000;
   lp_multibody_config *mb = &sc->multibody;
-  mb->segments = 200;
+  mb->segments = 250;
   mb->chain = LP_MB_CHAIN_BEADS;
   mb->dt = 4e-5;
   mb->solver = LP_MB_STEP;

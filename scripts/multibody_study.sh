@@ -84,7 +84,7 @@ for section in $sections; do
       run_cases "N = 180 without polygon friction" capstan_pi capstan_3pi -- multibody.segments=180 multibody.polygon_friction=false
       ;;
     timestep)
-      echo "### Time step (looping run, M/m = 7.88, N = 200)"
+      echo "### Time step (looping run, M/m = 7.88; beads at the default N = 250, capsules at N = 200)"
       echo
       echo "ODE moves the geometry explicitly, so a taut chain's zig-zag mode is stable only"
       echo "for dt below about sqrt(m_seg s / T); auto_substep (on) splits a step past it."
@@ -97,15 +97,18 @@ for section in $sections; do
       for cfg in "beads - 2e-5" "beads - 4e-5" "beads - 8e-5" "capsules 1 2e-5" "capsules 1 4e-5" "capsules 10 4e-5" "capsules 10 8e-5" "capsules 30 7e-5" "capsules 100 1.25e-4"; do
         set -- $cfg
         k=$2; [ "$k" = - ] && k=10
-        row=$("$study" loop 7.88 multibody.chain=$1 multibody.rotary_inertia_scale=$k multibody.dt=$3 2>&1 | tail -1 | sed 's/^| 7.88 |//')
+        n=250; [ "$1" = capsules ] && n=200
+        row=$("$study" loop 7.88 multibody.segments=$n multibody.chain=$1 multibody.rotary_inertia_scale=$k multibody.dt=$3 2>&1 | tail -1 | sed 's/^| 7.88 |//')
         echo "| $1 | $2 | $3 |$row"
       done
       ;;
     converge)
       echo "### Convergence of the looping run (M/m = 7.88)"
       echo
+      echo "The default is N = 250, dt = 4e-5 s (auto-substepped)."
+      echo
       loop_header | sed 's/^| M\/m |/| N, dt |/'
-      for cfg in "120 4e-5" "150 4e-5" "200 4e-5" "200 2e-5" "300 2e-5" "400 1.5e-5"; do
+      for cfg in "120 4e-5" "150 4e-5" "200 4e-5" "250 4e-5" "250 2e-5" "300 4e-5" "400 4e-5" "500 4e-5"; do
         set -- $cfg
         row=$("$study" loop 7.88 multibody.segments=$1 multibody.dt=$2 2>&1 | tail -1 | sed 's/^| 7.88 |//')
         echo "| $1, $2 |$row"
@@ -128,10 +131,14 @@ for section in $sections; do
       row=$("$study" loop 7.88 run.t_end=0.5 2>&1 | tail -1 | sed "s/^| 7.88 |//")
       echo "| 7.88, 0.5 s |$row"
       echo
-      echo "The capsule chain (chain = capsules) at M/m = 7.88:"
+      echo "The capsule chain (chain = capsules, N = 200: its cost grows as N^3.8 with the step"
+      echo "tied to the segment) at M/m = 7.88, and the bead chain at the same N:"
       echo
-      loop_header
-      "$study" loop 7.88 multibody.chain=capsules 2>&1 | tail -1
+      loop_header | sed 's/^| M\/m |/| M\/m, chain |/'
+      row=$("$study" loop 7.88 multibody.chain=capsules multibody.segments=200 2>&1 | tail -1 | sed "s/^| 7.88 |//")
+      echo "| 7.88, capsules N = 200 |$row"
+      row=$("$study" loop 7.88 multibody.segments=200 2>&1 | tail -1 | sed "s/^| 7.88 |//")
+      echo "| 7.88, beads N = 200 |$row"
       ;;
     cost)
       echo "### Cost per step (dWorldStep, looping geometry, default configuration)"
@@ -155,10 +162,10 @@ for section in $sections; do
       echo "coefficients, the 3 pi helix blew up at 0.10 s)."
       run_cases "capstan cases, N = 120, 3D" capstan_pi capstan_3pi -- multibody.segments=120 multibody.planar=false multibody.chain=capsules
       echo
-      echo "#### The looping run in 3D (M/m = 7.88, defaults otherwise)"
+      echo "#### The looping run in 3D (M/m = 7.88, capsules at N = 200, defaults otherwise)"
       echo
       loop_header
-      "$study" loop 7.88 multibody.planar=false multibody.chain=capsules 2>&1 | tail -1
+      "$study" loop 7.88 multibody.planar=false multibody.chain=capsules multibody.segments=200 2>&1 | tail -1
       ;;
     defaults)
       echo "### The analytic cases with the default configuration"

@@ -34,11 +34,14 @@ mb_case(hold_below_static hold)
 mb_case(slip_above_static slip)
 mb_case(pendulum_period pendulum)
 mb_case(energy_drift energy)
-# Convergence at an affordable size (the study has the full looping runs):
-# dt against dt/2 on the default scenario's first 0.04 s, N against 2N on the
-# capstan drape.
+# Convergence at a small size: dt against dt/2 on the default scenario's
+# first 0.04 s, N against 2N on the capstan drape.
 mb_case(convergence_dt convergence_dt)
 mb_case(convergence_N convergence_N_drape)
+# And the whole default looping run, as the issue states it: its final drop
+# at N against 2N (about 2 minutes) and dt against dt/2.
+mb_case(convergence_looping_N convergence_N_looping)
+mb_case(convergence_looping_dt convergence_dt_looping)
 # Auto-substepping: the Atwood machine at dt = 5e-4 s, nine times the taut
 # chain's stable step (0.56 sqrt(m_seg s / T) = 5.8e-5 s at its 0.068 N), still
 # gives g (M - m)/(M + m) within 1%; with a fixed step the same run blows up.

@@ -40,6 +40,12 @@ int main(int argc, char **argv) {
      * 0.04 s: dt against dt/2 at the defaults. */
     static const char *const base[] = {"run.t_end=0.04"};
     mbc_convergence(&cfg, base, 1, name[12], 0.01, &r);
+  } else if (strcmp(name, "convergence_N_looping") == 0 ||
+             strcmp(name, "convergence_dt_looping") == 0) {
+    /* The default scenario whole (the looping run, M/m = 7.88, 0.4 s): its
+     * final drop, N against 2N and dt against dt/2 at the defaults. */
+    static const char *const base[] = {"run.t_end=0.4"};
+    mbc_convergence(&cfg, base, 1, name[12], 0.01, &r);
   } else if (strcmp(name, "convergence_N_drape") == 0) {
     /* N against 2N at an affordable size: the capstan drape (wrap pi,
      * mu = 0.257, 0.3 m string) over 0.06 s. */
