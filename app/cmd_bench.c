@@ -359,22 +359,22 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
     r[k].realtime = sum.t_stop / r[k].wall;
     snprintf(r[k].note, sizeof r[k].note, "%.190s", rc ? e.msg : "");
   }
-  /* The same default-size chain as capsule bodies with ball joints, in the
-   * same invocation: the per-step ratio is what the bead chain buys. */
-  double caps_per_step = NAN;
-  int caps_ok = 0;
-  if (!quick) {
+  /* The default-size chain both ways in the same invocation: the per-step
+   * ratio is what the bead chain buys. */
+  double chain_per_step[2] = {NAN, NAN}; /* beads, capsules */
+  int chains_ok = !quick;
+  for (int k = 0; k < 2 && !quick; k++) {
     lp_scenario sc;
     size_scenario(&base, seg_len, base.multibody.segments, sim, &sc);
-    sc.multibody.chain = LP_MB_CHAIN_CAPSULES;
+    sc.multibody.chain = k == 0 ? LP_MB_CHAIN_BEADS : LP_MB_CHAIN_CAPSULES;
     lp_run_summary sum;
     lp_error e;
     lp_error_clear(&e);
     double t0 = now();
-    caps_ok = lp_multibody_run(&sc, NULL, &sum, &e) == LP_OK;
+    chains_ok = chains_ok && lp_multibody_run(&sc, NULL, &sum, &e) == LP_OK;
     double wall = now() - t0;
     double steps = lp_summary_get(&sum, "ode_steps", (double)sum.steps);
-    caps_per_step = steps > 0 ? wall / steps : NAN;
+    chain_per_step[k] = steps > 0 ? wall / steps : NAN;
   }
   lp_run_summary full;
   lp_error e;
@@ -409,19 +409,15 @@ static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
             "%.2f (1 would be linear).\n",
             r[0].n, r[nsizes - 1].n, ratio, n_ratio, log(ratio) / log(n_ratio));
   }
-  if (!quick && caps_ok) {
-    double beads_per_step = NAN;
-    for (int k = 0; k < nsizes; k++)
-      if (r[k].n == base.multibody.segments && r[k].ok)
-        beads_per_step = r[k].per_step;
+  if (chains_ok)
     fprintf(o,
-            "\nchain = %s is the default. The same N = %d chain as capsule bodies with ball joints "
-            "(chain = capsules, three constraint rows per joint against one per double-ball link): "
-            "%.4f ms per ODE step in the same %g s, %.1f times the bead chain's per-step cost "
-            "above.\n",
+            "\nchain = %s is the default. At the default N = %d (same scenario, same %g s): the "
+            "bead chain (double-ball links, one constraint row per segment) %.4f ms per ODE "
+            "step, the capsule chain (chain = capsules, ball joints, three rows per joint) "
+            "%.4f ms, %.1f times as much.\n",
             base.multibody.chain == LP_MB_CHAIN_BEADS ? "beads" : "capsules",
-            base.multibody.segments, 1e3 * caps_per_step, sim, caps_per_step / beads_per_step);
-  }
+            base.multibody.segments, sim, 1e3 * chain_per_step[0], 1e3 * chain_per_step[1],
+            chain_per_step[1] / chain_per_step[0]);
   if (!quick) {
     if (full_rc == LP_OK)
       fprintf(o,
