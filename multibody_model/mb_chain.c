@@ -198,7 +198,7 @@ void mb_joints_set_softness(mb_sim *s, double h) {
   double k_s = c->joint_stiffness / s->geo.seg_len, c_s = c->joint_damping / s->geo.seg_len;
   const double erp = h * k_s / (h * k_s + c_s), cfm = 1.0 / (h * k_s + c_s);
   for (int k = 0; k < s->njoints; k++) {
-    if (c->chain == LP_MB_CHAIN_BEADS) {
+    if (s->node) {
       dJointSetDBallParam(s->joint[k], dParamERP, erp);
       dJointSetDBallParam(s->joint[k], dParamCFM, cfm);
     } else {

@@ -9,8 +9,6 @@
  * at the joints in either chain, so the two differ only in how the segment's
  * mass is spread: a segment's inertia about its centre is m s^2 / 4 here,
  * against m s^2 / 12 for a uniform capsule (rotary_inertia_scale = 3). */
-#include <math.h>
-
 #include "mb_internal.h"
 
 int mb_build_beads(mb_sim *s, double (*pts)[3], lp_error *err) {

@@ -40,12 +40,6 @@
 
 #define MAX_GEOM_CONTACTS 4
 
-static void copy_pos(dBodyID b, double out[3]) {
-  const dReal *p = dBodyGetPosition(b);
-  for (int i = 0; i < 3; i++)
-    out[i] = p[i];
-}
-
 static void normalize3(double v[3]) {
   double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   if (l > 0)
@@ -168,15 +162,11 @@ int mb_collide(mb_sim *s, lp_error *err) {
     const double reach =
         s->geo.r_rod + s->geo.r_string + 0.5 * s->geo.seg_len + c->contact_margin + 1e-4;
     for (int i = 0; i < n; i++) {
-      double pc[3];
-      if (at_joint) /* segment i's contact sphere: its joint i + 1 */
-        mb_joint_point(s, i + 1, pc);
-      else
-        copy_pos(s->seg[i], pc);
+      dGeomID gi = at_joint ? s->cap_geom[i] : s->seg_geom[i];
+      const dReal *pc = dGeomGetPosition(gi); /* the sphere's or the capsule's centre */
       if (pc[0] * pc[0] + pc[1] * pc[1] > reach * reach)
         continue;
       dContactGeom cg[MAX_GEOM_CONTACTS];
-      dGeomID gi = at_joint ? s->cap_geom[i] : s->seg_geom[i];
       int nc = dCollide(gi, s->rod, MAX_GEOM_CONTACTS, cg, sizeof cg[0]);
       if (nc <= 0)
         continue;
