@@ -306,11 +306,6 @@ static int bench_sweep(const char *out_dir, int quick, lp_error *err) {
   return LP_OK;
 }
 
-/* Multibody cost per ODE step against N, and the default looping run whole.
- * The size table keeps the default's segment length (the string 0.67 m / 200)
- * and scales the string with N, free length half of it: a chain must have
- * segments shorter than the wrap's diameter and longer than the string's, and
- * no single string length admits both N = 50 and N = 400. */
 /* The size table's scenario for n segments of seg_len. */
 static void size_scenario(const lp_scenario *base, double seg_len, int n, double sim,
                           lp_scenario *sc) {
@@ -323,6 +318,11 @@ static void size_scenario(const lp_scenario *base, double seg_len, int n, double
   sc->t_end = sim;
 }
 
+/* Multibody cost per ODE step against N, and the default looping run whole.
+ * The size table keeps the default's segment length (string length / segments)
+ * and scales the string with N, free length half of it: a chain must have
+ * segments shorter than the wrap's diameter and longer than the string's, and
+ * no single string length admits both N = 50 and N = 400. */
 static int bench_multibody(const char *out_dir, int quick, lp_error *err) {
   static const int sizes[] = {50, 100, 200, 400};
   int nsizes = quick ? 2 : 4;
