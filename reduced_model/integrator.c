@@ -56,7 +56,7 @@ static double scaled_rms(int n, const double *v, const double *scale) {
 
 int lp_rk_initial_step(lp_ode_rhs rhs, void *user, int n, double t0, const double *y0,
                        const double *f0, double rtol, double atol, int order, double *h) {
-  enum { MAXN = 16 };
+  enum { MAXN = LP_RK_INITIAL_STEP_MAXN };
   double scale[MAXN] = {0}, y1[MAXN] = {0}, f1[MAXN] = {0}, df[MAXN] = {0};
   if (n < 1 || n > MAXN)
     return -1;

@@ -45,9 +45,9 @@ static int dp_start(lp_integrator *ig, double t0, const double *y0, lp_error *er
   CHECK(ERKStepSetFixedStepBounds(ig->mem, 1.0, 1.0));
   /* Order 4: the embedded estimate's, as SciPy's RK45 passes it. A failed
    * rhs leaves ARKODE its own estimate, and ARKODE then reports the failure. */
-  double f0[16], h0 = 0;
+  double f0[LP_RK_INITIAL_STEP_MAXN], h0 = 0;
   ig->rhs_outside = 0;
-  if (pb->n <= 16 && pb->rhs(t0, y0, f0, pb->user) == 0) {
+  if (pb->n <= LP_RK_INITIAL_STEP_MAXN && pb->rhs(t0, y0, f0, pb->user) == 0) {
     ig->rhs_outside = 2;
     if (lp_rk_initial_step(pb->rhs, pb->user, pb->n, t0, y0, f0, pb->rtol, pb->atol, 4, &h0) != 0 ||
         !isfinite(h0) || h0 <= 0)
