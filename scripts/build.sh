@@ -9,6 +9,8 @@ case $flavour in
   asan) opts=(-DCMAKE_BUILD_TYPE=Debug -DLP_SANITIZE=ON) ;;
   *) echo "build.sh: unknown flavour $flavour (release|asan)" >&2; exit 2 ;;
 esac
+# The log goes beside the build tree, so the folder must exist before cmake makes it.
+mkdir -p "$root/build"
 cmake -S "$root" -B "$root/build/$flavour" "${opts[@]}" > "$root/build/$flavour.configure.log" 2>&1 \
   || { cat "$root/build/$flavour.configure.log"; exit 1; }
 cmake --build "$root/build/$flavour" -j "$(nproc)"
