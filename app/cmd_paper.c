@@ -372,7 +372,8 @@ int lp_cmd_paper(int argc, char **argv) {
                     6,
                     0,
                     0,
-                    1};
+                    1,
+                    0};
   if (rc == LP_OK)
     rc = lp_plot_write(lp_path_join(path, sizeof path, out_dir, "paper_fig25.png"), &panel, 1, 1,
                        1100, 750, &err);

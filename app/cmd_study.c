@@ -146,7 +146,8 @@ static int mass_ratio_study(const study_opts *o, lp_error *err) {
                     4,
                     0,
                     0,
-                    1};
+                    1,
+                    0};
   rc = lp_plot_write(lp_path_join(path, sizeof path, o->out_dir, "mass_ratio.png"), &panel, 1, 1,
                      1100, 750, err);
   lp_atomic_file f;

@@ -355,7 +355,7 @@ int lp_cmd_uncertainty(int argc, char **argv) {
     };
     char title[128];
     snprintf(title, sizeof title, "heavy_y(t), %zu samples (%s model)", nok, lp_model_name(model));
-    lp_panel p = {title, "t (s)", "heavy_y (m)", se, nd ? 4 : 3, 0, 0, 0};
+    lp_panel p = {title, "t (s)", "heavy_y (m)", se, nd ? 4 : 3, 0, 0, 0, 0};
     rc = lp_plot_write(p_png, &p, 1, 1, 900, 600, &err);
     for (int k = 0; k < 3; k++)
       free(q[k]);

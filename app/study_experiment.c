@@ -308,7 +308,7 @@ int lp_study_experiment(int argc, char **argv) {
   }
   fprintf(md,
           "# Fits to the report's 24 trials\n\nRegenerate with `lp study experiment` "
-          "(`--out-dir results/experiment`; the chain's fits take most of an hour on 2 "
+          "(`--out-dir results/experiment`; the chain's fits take about half an hour on 2 "
           "cores). Data: %s (4 mass ratios x 6 trials; each trial's sigma is its row's "
           "sample standard deviation, 4.5-7.5 mm). The reduced model is `corrected` unless "
           "said, its Jacobian from CVODES' sensitivities; the chain has N = %d segments "
@@ -395,14 +395,16 @@ int lp_study_experiment(int argc, char **argv) {
       }
       se[m][q] = (lp_series){
           xs[m][q], ys[m][q], es[m][q], ds->ngroups, hypotheses[h].id, LP_SERIES_ERRORBARS, colour};
-      colour = colour == 6 ? 8 : colour == 8 ? 1 : colour + 1; /* 7 (black) is the trials' */
+      colour = colour == 6 ? 8 : colour == 9 ? 1 : colour + 1; /* 7 (black) is the trials' */
     }
     if (ns == 1)
       continue;
     snprintf(titles[m], sizeof titles[m], "%s model fitted to the 24 trials",
              m ? "multibody" : "reduced");
-    panels[npanels++] =
-        (lp_panel){titles[m], "M/m", "drop (or depth) at arrest (m)", se[m], (size_t)ns, 0, 0, 2};
+    /* The legend bottom right, and small: the rows rise with M/m, so that
+     * corner is the one no row or trial reaches, up to 0.35 m at 18.16. */
+    panels[npanels++] = (lp_panel){
+        titles[m], "M/m", "drop (or depth) at arrest (m)", se[m], (size_t)ns, 0, 0, 1, 0.65};
   }
   if (npanels)
     lp_plot_write(lp_path_join(path, sizeof path, out_dir, "experiment_rows.png"), panels,

@@ -379,9 +379,9 @@ int lp_compare_plot(const lp_traj *a, const lp_traj *b, const lp_compare_report 
       {s.t, s.diff[LP_CH_LIGHT_POSITION], NULL, s.n, "light bob |B - A|, m", LP_SERIES_LINE, 4},
       {s.t, s.diff[LP_CH_FREE_LENGTH], NULL, s.n, "free_length (B - A), m", LP_SERIES_DASHED, 5}};
   lp_panel panels[] = {
-      {"Heavy bob", "t (s)", "heavy_y (m)", heavy, 2, 0, 0, 0},
-      {"Light bob path", "x (m)", "y (m)", paths, 2, 1, 0, 0},
-      {"Difference over time", "t (s)", "difference (m)", diffs, 3, 0, 0, 2},
+      {"Heavy bob", "t (s)", "heavy_y (m)", heavy, 2, 0, 0, 0, 0},
+      {"Light bob path", "x (m)", "y (m)", paths, 2, 1, 0, 0, 0},
+      {"Difference over time", "t (s)", "difference (m)", diffs, 3, 0, 0, 2, 0},
   };
   int rc = lp_plot_write(path, panels, 3, 3, 1800, 650, err);
   free(ax), free(ay), free(bx), free(by);

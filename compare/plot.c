@@ -11,10 +11,11 @@
 
 #include "atomic_file.h"
 
-/* Colour-blind-safe palette (Okabe-Ito), index 1..8; 15 is the ink. */
-static const int palette[9][3] = {{255, 255, 255}, {0, 114, 178},   {213, 94, 0},
-                                  {0, 158, 115},   {204, 121, 167}, {230, 159, 0},
-                                  {86, 180, 233},  {0, 0, 0},       {240, 228, 66}};
+/* Colour-blind-safe palette (Okabe-Ito), index 1..8, and a grey (9) for a
+ * panel with more series than Okabe-Ito has colours; 15 is the ink. */
+static const int palette[10][3] = {{255, 255, 255}, {0, 114, 178},  {213, 94, 0},   {0, 158, 115},
+                                   {204, 121, 167}, {230, 159, 0},  {86, 180, 233}, {0, 0, 0},
+                                   {240, 228, 66},  {136, 136, 136}};
 
 static void data_range(const lp_panel *p, double *x0, double *x1, double *y0, double *y1) {
   *x0 = *y0 = INFINITY;
@@ -55,8 +56,9 @@ static void data_range(const lp_panel *p, double *x0, double *x1, double *y0, do
 
 /* Point markers differ by colour slot, so series stay apart in grey print. */
 static const char *marker(const lp_series *se) {
-  static const char *const m[] = {"o", "o", "x", "+", "#(841)", "#(842)", "#(843)", "*", "#(840)"};
-  return m[se->color % 9];
+  static const char *const m[] = {"o",      "o",      "x", "+",      "#(841)",
+                                  "#(842)", "#(843)", "*", "#(840)", "#(844)"};
+  return m[se->color % 10];
 }
 
 static void draw_panel(const lp_panel *p, double chr) {
@@ -135,7 +137,7 @@ static void draw_panel(const lp_panel *p, double chr) {
     PLINT tcol[16];
     for (int i = 0; i < nleg; i++)
       tcol[i] = 15;
-    plschr(0, 0.8);
+    plschr(0, 0.8 * (p->legend_scale > 0 ? p->legend_scale : 1));
     static const PLINT where[4] = {
         PL_POSITION_TOP | PL_POSITION_RIGHT, PL_POSITION_BOTTOM | PL_POSITION_RIGHT,
         PL_POSITION_TOP | PL_POSITION_LEFT, PL_POSITION_BOTTOM | PL_POSITION_LEFT};
@@ -162,7 +164,7 @@ static int plot_begin(const char *path, char *tmp, size_t n, int width, int heig
   plsdev("pngcairo");
   plsfnam(tmp);
   plspage(0, 0, width, height, 0, 0);
-  for (int i = 0; i < 9; i++)
+  for (int i = 0; i < 10; i++)
     plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
   plscol0(15, 0, 0, 0);
   return LP_OK;

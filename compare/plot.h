@@ -20,16 +20,17 @@ typedef struct lp_series {
   size_t n;
   const char *label;
   lp_series_kind kind;
-  int color; /* 1..9, see plot.c's palette */
+  int color; /* 1..9, see plot.c's palette (7 is black) */
 } lp_series;
 
 typedef struct lp_panel {
   const char *title, *xlabel, *ylabel;
   const lp_series *series;
   size_t nseries;
-  int equal_aspect;  /* x and y share a scale (paths in the x-y plane) */
-  int log_x;         /* x data are log10 values, labelled as powers */
-  int legend_corner; /* 0 top right, 1 bottom right, 2 top left, 3 bottom left */
+  int equal_aspect;    /* x and y share a scale (paths in the x-y plane) */
+  int log_x;           /* x data are log10 values, labelled as powers */
+  int legend_corner;   /* 0 top right, 1 bottom right, 2 top left, 3 bottom left */
+  double legend_scale; /* of the legend's text and spacing; 0 is 1 */
 } lp_panel;
 
 /* columns x rows panels on one page of width x height pixels. */

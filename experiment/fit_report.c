@@ -325,7 +325,8 @@ int lp_fit_plot(const char *path, const lp_fit_model *fm, const lp_fit_result *r
                             2,
                             0,
                             0,
-                            emptiest_corner(se, 2)};
+                            emptiest_corner(se, 2),
+                            0};
     np++;
   }
   for (size_t k = 0; k < n; k++) {
@@ -333,9 +334,15 @@ int lp_fit_plot(const char *path, const lp_fit_model *fm, const lp_fit_result *r
     ry[k] = res->residual[k];
   }
   series[np][0] = (lp_series){rx, ry, NULL, n, "(model - measured) / sigma", LP_SERIES_POINTS, 2};
-  panels[np] = (lp_panel){
-      "normalised residuals",        "datum (file order)", "residual", series[np], 1, 0, 0,
-      emptiest_corner(series[np], 1)};
+  panels[np] = (lp_panel){"normalised residuals",
+                          "datum (file order)",
+                          "residual",
+                          series[np],
+                          1,
+                          0,
+                          0,
+                          emptiest_corner(series[np], 1),
+                          0};
   np++;
   int cols = np <= 2 ? np : 2;
   int rows = (np + cols - 1) / cols;

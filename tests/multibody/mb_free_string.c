@@ -224,7 +224,8 @@ int main(int argc, char **argv) {
                       (size_t)(2 * nshapes),
                       1,
                       0,
-                      3};
+                      3,
+                      0};
     if (lp_plot_write(plot_path, &panel, 1, 1, 1000, 800, &err) != LP_OK) {
       fprintf(stderr, "mb_free_string: %s\n", err.msg);
       rc = 2;
