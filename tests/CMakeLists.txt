@@ -184,11 +184,14 @@ foreach(case threads threads_multibody shards resume failures)
 endforeach()
 # lp sweep under a one-node Slurm of the test's own (scripts/sweep.sbatch as a job array):
 # shards merge byte-identical, killed tasks requeue and resume, merge refuses incomplete parts.
+# A passing case takes 6-14 s; the timeout stays above the script's own waits
+# (wait_rows 60 s, wait_jobs 180 s), so that on a loaded machine the script
+# fails with its message and stops its daemons, rather than being killed.
 foreach(case shards requeue merge_incomplete)
   add_test(NAME cluster.${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster_cases.sh ${LP}
            ${PROJECT_SOURCE_DIR}/scripts/sweep.sbatch ${case})
   set_tests_properties(cluster.${case} PROPERTIES LABELS cluster RUN_SERIAL TRUE
-                       SKIP_RETURN_CODE 77 TIMEOUT 120)
+                       SKIP_RETURN_CODE 77 TIMEOUT 900)
 endforeach()
 # lp bench sweep runs both reduced methods on 1 and 2 threads (no timing asserted).
 lp_cli_case(bench.sweep_quick 0 "ARKODE Dormand-Prince 5\\(4\\) \\| 2 \\|" -- bench sweep --quick --out-dir b)

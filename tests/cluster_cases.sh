@@ -192,10 +192,12 @@ lp_pid_of() {
     tr '\0' '\n' < "$p/cmdline" 2> /dev/null | grep -qx -- "$1" && { echo "${p#/proc/}"; return; }
   done
 }
-# Waits until PART's journal holds more than ROWS rows, its task still running.
+# Waits until PART's journal holds more than ROWS rows, its task still running
+# (up to 60 s: the limits here are for a machine loaded beyond its cores, where
+# Slurm and the tasks start late; a passing run waits a second or two).
 wait_rows() {
   local part=$1 rows=$2
-  for _ in $(seq 600); do
+  for _ in $(seq 3000); do
     [ -f "$part" ] && fail "$part finished before it could be interrupted"
     [ -f "$part.journal" ] && [ "$(wc -l < "$part.journal")" -gt "$rows" ] && return 0
     sleep 0.02
@@ -221,7 +223,7 @@ case $case in
     submit --dependency=afterok:"$j1" "$job_script" --merge --lp "$lp" --dir red > /dev/null
     j2=$(submit --array=1-2 "$job_script" --lp "$lp" --dir mb "${mb[@]}")
     submit --dependency=afterok:"$j2" "$job_script" --merge --lp "$lp" --dir mb > /dev/null
-    wait_jobs 60
+    wait_jobs 180
     cat lp-sweep-*.out
     cmp all.csv red/sweep.csv || fail "the merged reduced shards differ from the unsharded sweep"
     cmp all_mb.csv mb/sweep.csv || fail "the merged multibody shards differ from the unsharded sweep"
@@ -254,13 +256,13 @@ case $case in
     done
     [ "$(task_state "${jid}_2")" = JobState=FAILED ] || fail "task 2: $(task_state "${jid}_2"), want FAILED"
     rows=$(($(wc -l < red/part2.csv.journal) - 1))
-    wait_jobs 60
+    wait_jobs 180
     [ -f red/part2.csv ] && fail "the killed task left a part"
     if "$lp" sweep merge --out m.csv red/part*.csv 2> err.txt; then fail "merge without task 2"; fi
     grep -q "missing: 1, 5, 9, .*all of shard 2/4" err.txt || fail "merge: $(cat err.txt)"
     scontrol requeue "${jid}_2" || fail "scontrol requeue of task 2"
     start_now "${jid}_2"
-    wait_jobs 60
+    wait_jobs 180
     cat lp-sweep-*.out
     for k in 2 3; do
       log=$(ls lp-sweep-*_$k.out)
@@ -295,7 +297,7 @@ case $case in
       || fail "the merge did not name the missing points"
     [ -e m.csv ] && fail "a refused merge left m.csv"
     kill -CONT "$pid"
-    wait_jobs 60
+    wait_jobs 180
     "$lp" sweep merge --out merged.csv red/part*.csv || fail "merge"
     cmp all.csv merged.csv || fail "the merge differs from the unsharded sweep"
     echo "ok: merge refused (exit 2, shard 2/2's points named) while task 2 was stopped mid-run; byte-identical once it finished ($(elapsed) s)" ;;

@@ -47,4 +47,9 @@ def test_two_runs_overlap_with_python():
     (a0, a1), (b0, b1) = spans
     assert max(a0, b0) < min(a1, b1), "the two runs did not overlap"
     assert passes > 20, "the main thread ticked %d times in %.3f s" % (passes, wall)
-    assert max_gap < 0.5 * one_run, "the main thread stalled %.3f s: a run held the GIL" % max_gap
+    # Against the threaded runs' own spans, not the lone run's: on a loaded
+    # machine both stretch alike, while a run holding the GIL would stall the
+    # main thread for the whole of its span.
+    shortest = min(a1 - a0, b1 - b0)
+    assert max_gap < 0.5 * shortest, (
+        "the main thread stalled %.3f s of a %.3f s run: a run held the GIL" % (max_gap, shortest))
