@@ -674,12 +674,10 @@ int lp_cmd_sweep(int argc, char **argv) {
         return lp_cli_report(&err);
       }
     } else if (strcmp(a, "--threads") == 0) {
-      char *end;
-      threads = (int)strtol(v, &end, 10);
-      if (*end || threads < 1 || threads > 1024) {
-        lp_fail(&err, LP_BAD_INPUT, "--threads '%s': expected a count >= 1", v);
+      long n;
+      if (lp_cli_count(a, v, 1, 1024, &n, &err) != LP_OK)
         return lp_cli_report(&err);
-      }
+      threads = (int)n;
     } else if (strcmp(a, "--shard") == 0) {
       char *end;
       shard_k = strtol(v, &end, 10);

@@ -214,9 +214,12 @@ int lp_study_experiment(int argc, char **argv) {
     else if (strcmp(a, "--models") == 0 &&
              (!strcmp(v, "reduced") || !strcmp(v, "multibody") || !strcmp(v, "both")))
       models = v;
-    else if (strcmp(a, "--segments") == 0 && atoi(v) >= 2)
-      segments = atoi(v);
-    else {
+    else if (strcmp(a, "--segments") == 0) {
+      long n; /* the bounds of multibody.segments */
+      if (lp_cli_count(a, v, 2, 100000, &n, &err) != LP_OK)
+        return lp_cli_report(&err);
+      segments = (int)n;
+    } else {
       lp_fail(&err, LP_BAD_INPUT,
               "usage: lp study experiment [--out-dir DIR] [--data FILE] "
               "[--models reduced|multibody|both] [--segments N] ('%s %s')",

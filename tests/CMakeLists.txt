@@ -107,6 +107,12 @@ lp_cli_case(input.bad_preset_option 2 "--preset.*'best' is not one of" --absent 
             reduced --preset best --out t.csv)
 lp_cli_case(input.unwritable_output 2 "no/such/dir/t.csv: cannot write output" --
             reduced --out no/such/dir/t.csv)
+# Counts are whole numbers in range, not a number's leading digits.
+lp_cli_case(input.sweep_threads_not_a_count 2 "--threads '2x': expected an integer from 1 to 1024"
+            --absent s.csv -- sweep --vary bobs.mass_ratio=5:10:2 --threads 2x --out s.csv)
+lp_cli_case(input.study_segments_not_a_count 2
+            "--segments '150abc': expected an integer from 2 to 100000" --absent r --
+            study experiment --segments 150abc --out-dir r)
 # Every writing command checks its outputs before its run: exit 2 at once, nothing written.
 foreach(case reduced multibody compare validate paper sweep study bench fit uncertainty)
   add_test(NAME output.unwritable_${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_probe.sh ${LP} ${case})
@@ -121,6 +127,9 @@ lp_cli_case(sim.paper_wound_fails 3 "failed at t = 0\\.[0-9]+ s: the light bob i
 # a fully wound string (l < 0); the run goes on with CVODE and ends wound,
 # as CVODE's does (8.9% of a 1000-point M/m x mu grid failed before).
 lp_cli_case(sim.dp_winds_up_with_cvode 0 "cvode_from +0\\.399" --
+            reduced --preset corrected --set bobs.M=0.09296326529 --set rod.mu=0.1631578947 --out t.csv)
+# The same run's status line (cli_case.sh greps line by line, so one case each).
+lp_cli_case(sim.dp_winds_up_with_cvode_ends_wound 0 "status +wound: the light bob reached the rod" --
             reduced --preset corrected --set bobs.M=0.09296326529 --set rod.mu=0.1631578947 --out t.csv)
 lp_cli_case(sim.corrected_wound_stops 0 "status +wound: the light bob reached the rod" --
             reduced --preset corrected --set bobs.M=0.4 --set run.t_end=0.6 --out t.csv)
