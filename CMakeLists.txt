@@ -14,8 +14,10 @@ option(LP_FUZZ "Build the libFuzzer targets (clang; implies ASan and UBSan)" OFF
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Every module also goes into the shared liblp (lib/), so all code is PIC;
-# calls within the library bind locally (no interposition), as in a static build.
+# calls within the library bind locally (no interposition), as in a static
+# build. Hidden by default: liblp exports only what include/lp/lp.h declares.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
 add_compile_options(-fno-semantic-interposition)
 include(GNUInstallDirs)
 # liblp (lib/) links what each module's folder found: its targets must be seen there.
@@ -61,11 +63,33 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(LP_VERSION 1.0.0)
 set(LP_SOVERSION 1)
 
+# The data lp and liblp read (core/data_dir.h): installed under
+# share/looping-pendulum, and copied to the same place in the build tree, so
+# that a build finds its data as an installed prefix does.
+set(LP_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/looping-pendulum)
+set(lp_data_build ${PROJECT_BINARY_DIR}/${LP_DATA_INSTALL_DIR})
+set(lp_data_files
+    scenarios/script.ini scenarios/experiment.ini reference/paper_table.csv
+    tests/fixtures/fit_tracker.txt tests/fixtures/fit_trajectory.csv
+    tests/fixtures/fit_tracker_one_track.csv bench/bench_scipy.py bench/bench_octave.m)
+set(lp_data_copies)
+foreach(f ${lp_data_files})
+  # tests/fixtures/X ships as examples/X: data for a first fit and for lp bench fit
+  string(REGEX REPLACE "^tests/fixtures/" "examples/" dest ${f})
+  add_custom_command(OUTPUT ${lp_data_build}/${dest} DEPENDS ${PROJECT_SOURCE_DIR}/${f}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/${f} ${lp_data_build}/${dest})
+  list(APPEND lp_data_copies ${lp_data_build}/${dest})
+  get_filename_component(dest_dir ${dest} DIRECTORY)
+  install(FILES ${f} DESTINATION ${LP_DATA_INSTALL_DIR}/${dest_dir})
+endforeach()
+add_custom_target(lp_data ALL DEPENDS ${lp_data_copies})
+
 add_subdirectory(core)
 add_subdirectory(reduced_model)
 add_subdirectory(multibody_model)
 add_subdirectory(compare)
 add_subdirectory(animate)
+add_subdirectory(runner)
 add_subdirectory(experiment)
 add_subdirectory(lib)
 add_subdirectory(app)

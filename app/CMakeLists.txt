@@ -1,22 +1,27 @@
-# One call runs either model: shared by the commands and the fits.
-add_library(lp_run STATIC run_model.c)
-target_include_directories(lp_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lp_run PUBLIC lp_reduced lp_multibody lp_core)
-
-add_executable(lp lp.c cli_common.c sweep.c sweep_file.c cmd_run.c cmd_paper.c
-                  cmd_compare.c cmd_validate.c cmd_sweep.c cmd_bench.c
-                  cmd_study.c cmd_fit.c cmd_sensitivity.c
-                  cmd_uncertainty.c study_experiment.c bench_fit.c)
-# lp runs on the shared liblp (lib/CMakeLists.txt), which also holds these
-# three files; lp_internal gives it the modules' headers.
-get_target_property(lp_sources lp SOURCES)
-list(REMOVE_ITEM lp_sources cli_common.c run_model.c sweep.c)
-set_property(TARGET lp PROPERTY SOURCES ${lp_sources})
-target_sources(lp PRIVATE cmd_animate.c)
-target_link_libraries(lp PRIVATE liblp lp_internal)
-set_target_properties(lp PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS lp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# lp, the command line: option tables, printing, one file per command, per
+# study and per benchmark. It links the library's modules directly; liblp's
+# public API (include/lp/lp.h) is for programs and Python, not a way in.
+add_executable(lp lp.c cli_options.c cli_common.c commands.c cmd_run.c cmd_compare.c cmd_validate.c
+                  cmd_paper.c cmd_sweep.c cmd_study.c study_common.c study_mass_ratio.c
+                  study_massive_string.c study_experiment.c cmd_fit.c cmd_sensitivity.c
+                  cmd_uncertainty.c cmd_animate.c cmd_keys.c cmd_bench.c bench_common.c
+                  bench_reduced.c bench_sweep.c bench_multibody.c bench_fit.c)
+target_include_directories(lp PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(lp PRIVATE lp_experiment lp_runner lp_animate lp_compare lp_reduced
+                                 lp_multibody lp_core)
 if(LP_OPENMP)
   target_link_libraries(lp PRIVATE OpenMP::OpenMP_C)
 endif()
-target_compile_definitions(lp PRIVATE LP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(TARGETS lp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# lp(1), from lp's own help (help2man), and the bash completion, which asks
+# lp for its commands and options.
+find_program(HELP2MAN help2man REQUIRED)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lp.1
+                   COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/make_manpage.sh $<TARGET_FILE:lp>
+                           ${CMAKE_CURRENT_BINARY_DIR}/lp.1
+                   DEPENDS lp ${PROJECT_SOURCE_DIR}/scripts/make_manpage.sh VERBATIM)
+add_custom_target(lp_manpage ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/lp.1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lp.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES lp-completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME lp)

@@ -12,19 +12,11 @@
 #endif
 
 #include "atomic_file.h"
+#include "bench.h"
 #include "cli_common.h"
+#include "data_dir.h"
 #include "fit.h"
 #include "sweep.h"
-
-#ifndef LP_SOURCE_DIR
-#define LP_SOURCE_DIR "."
-#endif
-
-static double now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 typedef struct timing {
   double wall; /* s, median of the repeats */
@@ -73,9 +65,9 @@ static timing time_fit(const char *file, lp_model_kind model, const char *const 
     for (int j = 0; j < fm.np; j++)
       theta0[j] = lp_key_get_number(&fm.base, fm.par[j].key);
     static lp_fit_result res;
-    double t0 = now();
+    double t0 = lp_bench_now();
     int rc = lp_fit_run(&fm, theta0, &fo, &res, &err);
-    walls[r] = now() - t0;
+    walls[r] = lp_bench_now() - t0;
     t.ok = rc == LP_OK;
     t.runs = fm.runs;
     memcpy(t.value, res.value, sizeof t.value);
@@ -112,14 +104,14 @@ static int time_chain_eval(const char *table, int segments, double *t_values, do
   lp_fit_param_parse("rod.mu=0.02:1.2", &fm.par[fm.np++], err);
   int rc = lp_fit_model_prepare(&fm, err);
   double theta = 0.257, v[64], J[64];
-  double t0 = now();
+  double t0 = lp_bench_now();
   if (rc == LP_OK)
     rc = lp_fit_model_eval(&fm, &theta, v, NULL, err);
-  *t_values = now() - t0;
-  t0 = now();
+  *t_values = lp_bench_now() - t0;
+  t0 = lp_bench_now();
   if (rc == LP_OK)
     rc = lp_fit_model_eval(&fm, &theta, NULL, J, err);
-  *t_jac = now() - t0;
+  *t_jac = lp_bench_now() - t0;
   lp_fit_model_free(&fm);
   lp_dataset_free(&ds);
   return rc;
@@ -139,7 +131,7 @@ static double time_mc(int n, int threads) {
   lp_sweep_add_random(&sw, "rod.mu=0.01", &err);
   lp_sweep_add_random(&sw, "release.free_length=0.005", &err);
   lp_sweep_prepare(&sw, &err);
-  double t0 = now();
+  double t0 = lp_bench_now();
 #ifdef _OPENMP
   omp_set_num_threads(threads);
 #else
@@ -164,7 +156,7 @@ static double time_mc(int n, int threads) {
     }
     lp_reduced_workspace_free(&ws);
   }
-  double t = now() - t0;
+  double t = lp_bench_now() - t0;
   lp_sweep_free(&sw);
   return t;
 }
@@ -172,8 +164,9 @@ static double time_mc(int n, int threads) {
 int lp_bench_fit(const char *out_dir, int quick, lp_error *err) {
   char path[4200], traj[4200], table[4200];
   lp_path_join(path, sizeof path, out_dir, "fit.md");
-  snprintf(traj, sizeof traj, "%s/tests/fixtures/fit_trajectory.csv", LP_SOURCE_DIR);
-  snprintf(table, sizeof table, "%s/reference/paper_table.csv", LP_SOURCE_DIR);
+  if (lp_data_path(traj, sizeof traj, "examples/fit_trajectory.csv", err) != LP_OK ||
+      lp_data_path(table, sizeof table, "reference/paper_table.csv", err) != LP_OK)
+    return err->code;
   lp_atomic_file f;
   if (lp_atomic_open(&f, path, err) != LP_OK)
     return err->code;
@@ -238,11 +231,6 @@ int lp_bench_fit(const char *out_dir, int quick, lp_error *err) {
           n, t1, n / t1, t2, n / t2, t1 / t2);
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
-  FILE *in = fopen(path, "r");
-  char line[1024];
-  while (in && fgets(line, sizeof line, in))
-    fputs(line, stdout);
-  if (in)
-    fclose(in);
+  lp_cli_print_file(path);
   return LP_OK;
 }

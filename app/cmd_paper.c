@@ -11,14 +11,10 @@
 #include <string.h>
 
 #include "atomic_file.h"
-#include "cli_common.h"
+#include "commands.h"
 #include "csv_out.h"
+#include "data_dir.h"
 #include "plot.h"
-#include "run_model.h"
-
-#ifndef LP_SOURCE_DIR
-#define LP_SOURCE_DIR "."
-#endif
 
 enum {
   PUBLISHED,
@@ -242,113 +238,70 @@ static int write_csv(const char *path, const row *rows, size_t nrows, lp_error *
   return lp_csv_out_close(&c, err);
 }
 
-int lp_cmd_paper(int argc, char **argv) {
-  lp_error err;
-  lp_error_clear(&err);
-  static lp_cli_scenario opts;
-  const char *out_dir = "results/paper";
-  const char *table_path = LP_SOURCE_DIR "/reference/paper_table.csv";
-  int with_mb = 1;
-  double horizon = 1.0;
-  for (int i = 1; i < argc; i++) {
-    int used = lp_cli_scenario_option(&opts, argc, argv, &i, &err);
-    if (used < 0)
-      return lp_cli_report(&err);
-    if (used)
-      continue;
-    if (strcmp(argv[i], "--out-dir") == 0) {
-      if (!(out_dir = lp_cli_value(argc, argv, &i, &err)))
-        return lp_cli_report(&err);
-    } else if (strcmp(argv[i], "--table") == 0) {
-      if (!(table_path = lp_cli_value(argc, argv, &i, &err)))
-        return lp_cli_report(&err);
-    } else if (strcmp(argv[i], "--no-multibody") == 0) {
-      with_mb = 0;
-    } else {
-      lp_fail(&err, LP_BAD_INPUT, "lp paper: unknown option '%s'", argv[i]);
-      return lp_cli_report(&err);
-    }
-  }
-  opts.runs_multibody = with_mb;
-  lp_scenario experiment, script;
-  char desc[512];
-  if (lp_cli_build_scenario(&opts, LP_BASE_EXPERIMENT, &experiment, desc, sizeof desc, &err))
-    return lp_cli_report(&err);
-  lp_scenario_default_script(&script);
-  lp_reduced_resolve(&script.reduced);
-
-  const char *cols[] = {"mass_ratio", "experiment_mean", "experiment_uncertainty",
-                        "published_simulation", "published_time_span"};
-  lp_traj table;
-  if (lp_table_read_csv(&table, table_path, cols, 5, "mass_ratio", &err))
-    return lp_cli_report(&err);
-  char path[4200];
-  if (lp_make_dirs(out_dir, &err) ||
-      lp_output_probe(lp_path_join(path, sizeof path, out_dir, "paper_table.md"), &err) ||
-      lp_reduced_workspace_init(&ws, &err)) {
-    lp_traj_free(&table);
-    return lp_cli_report(&err);
-  }
-  size_t n = table.nrows;
-  row *rows = calloc(n, sizeof *rows);
-  for (size_t i = 0; i < n; i++) {
+/* The table's rows, each model at the report's time span and at its arrest. */
+static void fill_rows(row *rows, const lp_traj *table, const lp_scenario *script,
+                      const lp_scenario *experiment, int with_mb, double horizon) {
+  for (size_t i = 0; i < table->nrows; i++) {
     row *r = &rows[i];
-    r->ratio = lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "mass_ratio"));
-    r->exp_mean = lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "experiment_mean"));
-    r->exp_unc = lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "experiment_uncertainty"));
-    r->span = lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "published_time_span"));
+    r->ratio = lp_traj_at(table, i, (size_t)lp_traj_column(table, "mass_ratio"));
+    r->exp_mean = lp_traj_at(table, i, (size_t)lp_traj_column(table, "experiment_mean"));
+    r->exp_unc = lp_traj_at(table, i, (size_t)lp_traj_column(table, "experiment_uncertainty"));
+    r->span = lp_traj_at(table, i, (size_t)lp_traj_column(table, "published_time_span"));
     r->drop[PUBLISHED] =
-        lp_traj_at(&table, i, (size_t)lp_traj_column(&table, "published_simulation"));
+        lp_traj_at(table, i, (size_t)lp_traj_column(table, "published_simulation"));
     r->arrest_time[PUBLISHED] = NAN;
     lp_run_summary sum;
-    r->drop[PC_SPAN] = drop_of(LP_MODEL_REDUCED, &script, LP_PRESET_PAPER_CODE, r->ratio, r->span,
-                               0, &r->arrest_time[PC_SPAN], r->note[PC_SPAN], 160, &sum);
+    r->drop[PC_SPAN] = drop_of(LP_MODEL_REDUCED, script, LP_PRESET_PAPER_CODE, r->ratio, r->span, 0,
+                               &r->arrest_time[PC_SPAN], r->note[PC_SPAN], 160, &sum);
     r->min_free_length_pc = sum.min_free_length;
-    r->drop[PC_ARREST] = drop_of(LP_MODEL_REDUCED, &script, LP_PRESET_PAPER_CODE, r->ratio, horizon,
+    r->drop[PC_ARREST] = drop_of(LP_MODEL_REDUCED, script, LP_PRESET_PAPER_CODE, r->ratio, horizon,
                                  1, &r->arrest_time[PC_ARREST], r->note[PC_ARREST], 160, NULL);
-    r->drop[PAPER_SPAN] = drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_PAPER, r->ratio, r->span,
-                                  0, &r->arrest_time[PAPER_SPAN], r->note[PAPER_SPAN], 160, NULL);
-    r->drop[PAPER_ARREST] =
-        drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_PAPER, r->ratio, horizon, 1,
-                &r->arrest_time[PAPER_ARREST], r->note[PAPER_ARREST], 160, NULL);
-    r->drop[CORR_SPAN] =
-        drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_CORRECTED, r->ratio, r->span, 0,
-                &r->arrest_time[CORR_SPAN], r->note[CORR_SPAN], 160, NULL);
-    r->drop[CORR_ARREST] =
-        drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_CORRECTED, r->ratio, horizon, 1,
-                &r->arrest_time[CORR_ARREST], r->note[CORR_ARREST], 160, NULL);
+    static const struct {
+      int column;
+      lp_preset preset;
+      int at_arrest;
+    } runs[] = {{PAPER_SPAN, LP_PRESET_PAPER, 0},
+                {PAPER_ARREST, LP_PRESET_PAPER, 1},
+                {CORR_SPAN, LP_PRESET_CORRECTED, 0},
+                {CORR_ARREST, LP_PRESET_CORRECTED, 1}};
+    for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++) {
+      int c = runs[k].column;
+      r->drop[c] = drop_of(LP_MODEL_REDUCED, experiment, runs[k].preset, r->ratio,
+                           runs[k].at_arrest ? horizon : r->span, runs[k].at_arrest,
+                           &r->arrest_time[c], r->note[c], 160, NULL);
+    }
     if (with_mb) {
       fprintf(stderr, "lp paper: multibody run M/m = %.2f ...\n", r->ratio);
       r->drop[MB_ARREST] =
-          drop_of(LP_MODEL_MULTIBODY, &experiment, experiment.reduced.preset, r->ratio,
-                  experiment.t_end, 1, &r->arrest_time[MB_ARREST], r->note[MB_ARREST], 160, NULL);
+          drop_of(LP_MODEL_MULTIBODY, experiment, experiment->reduced.preset, r->ratio,
+                  experiment->t_end, 1, &r->arrest_time[MB_ARREST], r->note[MB_ARREST], 160, NULL);
     } else {
       r->drop[MB_ARREST] = NAN;
       r->arrest_time[MB_ARREST] = NAN;
     }
-    r->time_matching_published = time_of_drop(&script, r->ratio, r->drop[PUBLISHED]);
+    r->time_matching_published = time_of_drop(script, r->ratio, r->drop[PUBLISHED]);
   }
-  int rc =
-      write_markdown(lp_path_join(path, sizeof path, out_dir, "paper_table.md"), rows, n, with_mb,
-                     "rod 0.003 m, theta0 = -pi/2, L = 0.5 m, mu = 0.257", horizon, &err);
-  if (rc == LP_OK)
-    rc = write_csv(lp_path_join(path, sizeof path, out_dir, "paper_table.csv"), rows, n, &err);
+}
 
-  /* Fig. 25 of the report: drop against mass ratio, models as curves. */
+/* Fig. 25 of the report: drop against mass ratio, models as curves. */
+static int write_figure(const char *path, const row *rows, size_t n, const lp_scenario *experiment,
+                        int with_mb, double horizon, lp_error *err) {
   enum { NCURVE = 73 };
   static double cx[NCURVE], cpaper[NCURVE], ccorr[NCURVE];
-  for (int k = 0; k < NCURVE && rc == LP_OK; k++) {
+  for (int k = 0; k < NCURVE; k++) {
     double at, ratio = 4 + 36.0 * k / (NCURVE - 1);
     char note[160];
     cx[k] = ratio;
-    cpaper[k] = drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_PAPER, ratio, horizon, 1, &at,
-                        note, sizeof note, NULL);
-    ccorr[k] = drop_of(LP_MODEL_REDUCED, &experiment, LP_PRESET_CORRECTED, ratio, horizon, 1, &at,
+    cpaper[k] = drop_of(LP_MODEL_REDUCED, experiment, LP_PRESET_PAPER, ratio, horizon, 1, &at, note,
+                        sizeof note, NULL);
+    ccorr[k] = drop_of(LP_MODEL_REDUCED, experiment, LP_PRESET_CORRECTED, ratio, horizon, 1, &at,
                        note, sizeof note, NULL);
   }
-  double *rx = malloc(n * sizeof *rx), *rexp = malloc(n * sizeof *rexp),
-         *runc = malloc(n * sizeof *runc), *rpub = malloc(n * sizeof *rpub),
-         *rpc = malloc(n * sizeof *rpc), *rmb = malloc(n * sizeof *rmb);
+  double *v = malloc(6 * (n + 1) * sizeof *v);
+  if (!v)
+    return lp_fail(err, LP_BAD_INPUT, "out of memory");
+  double *rx = v, *rexp = v + n + 1, *runc = v + 2 * (n + 1), *rpub = v + 3 * (n + 1),
+         *rpc = v + 4 * (n + 1), *rmb = v + 5 * (n + 1);
   for (size_t i = 0; i < n; i++) {
     rx[i] = rows[i].ratio;
     rexp[i] = rows[i].exp_mean;
@@ -374,26 +327,56 @@ int lp_cmd_paper(int argc, char **argv) {
                     0,
                     1,
                     0};
-  if (rc == LP_OK)
-    rc = lp_plot_write(lp_path_join(path, sizeof path, out_dir, "paper_fig25.png"), &panel, 1, 1,
-                       1100, 750, &err);
-  if (rc == LP_OK) {
-    FILE *md = fopen(lp_path_join(path, sizeof path, out_dir, "paper_table.md"), "r");
-    char line[2048];
-    while (md && fgets(line, sizeof line, md))
-      fputs(line, stdout);
-    if (md)
-      fclose(md);
-    printf("\nwrote %s/paper_table.md, paper_table.csv, paper_fig25.png\n", out_dir);
+  int rc = lp_plot_write(path, &panel, 1, 1, 1100, 750, err);
+  free(v);
+  return rc;
+}
+
+int lp_cli_cmd_paper(void *opts, lp_error *err) {
+  paper_opts *o = opts;
+  const int with_mb = !o->no_multibody;
+  const double horizon = 1.0;
+  char table_path[4200];
+  if (o->table)
+    snprintf(table_path, sizeof table_path, "%s", o->table);
+  else if (lp_data_path(table_path, sizeof table_path, "reference/paper_table.csv", err) != LP_OK)
+    return err->code;
+  o->req.runs_multibody = with_mb;
+  lp_scenario experiment, script;
+  char desc[512];
+  if (lp_scenario_build(&o->req, LP_BASE_EXPERIMENT, &experiment, desc, sizeof desc, err))
+    return err->code;
+  lp_scenario_default_script(&script);
+  lp_reduced_resolve(&script.reduced);
+  const char *cols[] = {"mass_ratio", "experiment_mean", "experiment_uncertainty",
+                        "published_simulation", "published_time_span"};
+  lp_traj table;
+  if (lp_table_read_csv(&table, table_path, cols, 5, "mass_ratio", err))
+    return err->code;
+  char path[4200];
+  if (lp_make_dirs(o->out_dir, err) ||
+      lp_output_probe(lp_path_join(path, sizeof path, o->out_dir, "paper_table.md"), err) ||
+      lp_reduced_workspace_init(&ws, err)) {
+    lp_traj_free(&table);
+    return err->code;
   }
-  free(rx);
-  free(rexp);
-  free(runc);
-  free(rpub);
-  free(rpc);
-  free(rmb);
+  size_t n = table.nrows;
+  row *rows = calloc(n + 1, sizeof *rows);
+  fill_rows(rows, &table, &script, &experiment, with_mb, horizon);
+  int rc =
+      write_markdown(lp_path_join(path, sizeof path, o->out_dir, "paper_table.md"), rows, n,
+                     with_mb, "rod 0.003 m, theta0 = -pi/2, L = 0.5 m, mu = 0.257", horizon, err);
+  if (rc == LP_OK)
+    rc = write_csv(lp_path_join(path, sizeof path, o->out_dir, "paper_table.csv"), rows, n, err);
+  if (rc == LP_OK)
+    rc = write_figure(lp_path_join(path, sizeof path, o->out_dir, "paper_fig25.png"), rows, n,
+                      &experiment, with_mb, horizon, err);
+  if (rc == LP_OK) {
+    lp_cli_print_file(lp_path_join(path, sizeof path, o->out_dir, "paper_table.md"));
+    printf("\nwrote %s/paper_table.md, paper_table.csv, paper_fig25.png\n", o->out_dir);
+  }
   free(rows);
   lp_traj_free(&table);
   lp_reduced_workspace_free(&ws);
-  return lp_cli_report(&err);
+  return rc;
 }

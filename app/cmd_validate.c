@@ -8,19 +8,10 @@
 
 #include "animate.h"
 #include "atomic_file.h"
-#include "cli_common.h"
+#include "commands.h"
 #include "compare.h"
 #include "csv_out.h"
 #include "run_model.h"
-
-typedef struct validate_opts {
-  lp_cli_scenario scen;
-  const char *out_dir;
-  const char *ablation_dir;
-  const char *reference; /* an existing trajectory instead of running the multibody model */
-  int ablate;
-  lp_tolerances tol;
-} validate_opts;
 
 static lp_reduced_workspace ws;
 
@@ -182,12 +173,7 @@ static int write_ablation(const validate_opts *o, const lp_scenario *base, const
   }
   if (lp_csv_out_close(&c, err) != LP_OK)
     return err->code;
-  FILE *in = fopen(lp_path_join(path, sizeof path, o->ablation_dir, "ablation.md"), "r");
-  char line[2048];
-  while (in && fgets(line, sizeof line, in))
-    fputs(line, stdout);
-  if (in)
-    fclose(in);
+  lp_cli_print_file(lp_path_join(path, sizeof path, o->ablation_dir, "ablation.md"));
   printf("\nwrote %s/ablation.md and ablation.csv\n", o->ablation_dir);
   return LP_OK;
 }
@@ -218,119 +204,101 @@ static int write_animation(const validate_opts *o, const lp_scenario *sc, const 
       &anim, t, lp_path_join(path, sizeof path, o->out_dir, "validation_frame.png"), err);
 }
 
-int lp_cmd_validate(int argc, char **argv) {
-  lp_error err;
-  lp_error_clear(&err);
-  static validate_opts o;
-  o.out_dir = "results/validation";
-  o.ablation_dir = "results/ablation";
-  lp_tolerances_default(&o.tol);
-  for (int i = 1; i < argc; i++) {
-    int used = lp_cli_scenario_option(&o.scen, argc, argv, &i, &err);
-    if (used < 0)
-      return lp_cli_report(&err);
-    if (used)
-      continue;
-    const char *a = argv[i];
-    if (strcmp(a, "--out-dir") == 0) {
-      if (!(o.out_dir = lp_cli_value(argc, argv, &i, &err)))
-        return lp_cli_report(&err);
-    } else if (strcmp(a, "--ablation-dir") == 0) {
-      if (!(o.ablation_dir = lp_cli_value(argc, argv, &i, &err)))
-        return lp_cli_report(&err);
-    } else if (strcmp(a, "--reference") == 0) {
-      if (!(o.reference = lp_cli_value(argc, argv, &i, &err)))
-        return lp_cli_report(&err);
-    } else if (strcmp(a, "--ablate") == 0) {
-      o.ablate = 1;
-    } else if (strcmp(a, "--tol") == 0) {
-      const char *v = lp_cli_value(argc, argv, &i, &err);
-      if (!v || lp_tolerances_parse(&o.tol, v, &err) != LP_OK)
-        return lp_cli_report(&err);
-    } else {
-      lp_fail(&err, LP_BAD_INPUT, "lp validate: unknown option '%s'", a);
-      return lp_cli_report(&err);
-    }
-  }
-  o.scen.runs_multibody = !o.reference;
-  lp_scenario sc;
-  char desc[512];
-  if (lp_cli_build_scenario(&o.scen, LP_BASE_EXPERIMENT, &sc, desc, sizeof desc, &err))
-    return lp_cli_report(&err);
-  char path[4200], mb_name[600];
-  if (lp_make_dirs(o.out_dir, &err) ||
-      lp_output_probe(lp_path_join(path, sizeof path, o.out_dir, "report.json"), &err) ||
-      (o.ablate &&
-       (lp_make_dirs(o.ablation_dir, &err) ||
-        lp_output_probe(lp_path_join(path, sizeof path, o.ablation_dir, "ablation.md"), &err))) ||
-      lp_reduced_workspace_init(&ws, &err))
-    return lp_cli_report(&err);
-
-  lp_traj red = {0}, mb = {0}, nodes = {0};
-  lp_run_summary red_sum, mb_sum;
-  lp_summary_init(&mb_sum, "multibody");
+/* The two runs: the reduced model and the chain (with its nodes, for the
+ * animation), or the reduced model and the reference trajectory. */
+static int run_models(const validate_opts *o, const lp_scenario *sc, const char *desc, lp_traj *red,
+                      lp_run_summary *red_sum, lp_traj *mb, lp_run_summary *mb_sum, lp_traj *nodes,
+                      lp_error *err) {
+  lp_summary_init(mb_sum, "multibody");
   printf("scenario         %s\n\n== reduced model\n", desc);
-  int rc = run_reduced(&sc, &red, &red_sum, &err);
-  snprintf(red_sum.scenario, sizeof red_sum.scenario, "%s", desc);
-  lp_summary_print(&red_sum, stdout);
-  if (rc == LP_OK && o.reference) {
-    snprintf(mb_name, sizeof mb_name, "%s", o.reference);
-    printf("\n== reference trajectory %s\n", o.reference);
-    rc = lp_traj_read_csv(&mb, o.reference, &err);
+  int rc = run_reduced(sc, red, red_sum, err);
+  snprintf(red_sum->scenario, sizeof red_sum->scenario, "%s", desc);
+  lp_summary_print(red_sum, stdout);
+  if (rc == LP_OK && o->reference) {
+    printf("\n== reference trajectory %s\n", o->reference);
+    rc = lp_traj_read_csv(mb, o->reference, err);
   } else if (rc == LP_OK) {
-    snprintf(mb_name, sizeof mb_name, "the multibody chain");
     printf("\n== multibody model\n");
     fflush(stdout);
-    rc = lp_multibody_traj_init(&mb, &err);
+    rc = lp_multibody_traj_init(mb, err);
     if (rc == LP_OK) /* with the chain's nodes, for the animation */
-      rc = lp_multibody_run_nodes(&sc, &mb, &nodes, &mb_sum, &err);
-    snprintf(mb_sum.scenario, sizeof mb_sum.scenario, "%s", desc);
-    lp_summary_print(&mb_sum, stdout);
+      rc = lp_multibody_run_nodes(sc, mb, nodes, mb_sum, err);
+    snprintf(mb_sum->scenario, sizeof mb_sum->scenario, "%s", desc);
+    lp_summary_print(mb_sum, stdout);
   }
-  lp_compare_report rep;
-  if (rc == LP_OK)
-    rc = lp_compare_trajectories(&red, &mb, &o.tol, &rep, &err);
-  const char *name_a = "reduced", *name_b = o.reference ? o.reference : "multibody";
-  if (rc == LP_OK) {
-    printf("\n== divergence (B - A)\n");
-    lp_compare_report_print(&rep, name_a, name_b, stdout);
-    rc = lp_traj_write_csv(&red, lp_path_join(path, sizeof path, o.out_dir, "reduced.csv"), &err);
-  }
-  if (rc == LP_OK && !o.reference)
-    rc = lp_traj_write_csv(&mb, lp_path_join(path, sizeof path, o.out_dir, "multibody.csv"), &err);
+  return rc;
+}
+
+/* The trajectories, report.json and validation.png. */
+static int write_outputs(const validate_opts *o, const lp_scenario *sc, const char *desc,
+                         const lp_traj *red, const lp_run_summary *red_sum, const lp_traj *mb,
+                         const lp_run_summary *mb_sum, const lp_compare_report *rep,
+                         lp_error *err) {
+  char path[4200];
+  const char *name_a = "reduced", *name_b = o->reference ? o->reference : "multibody";
+  int rc = lp_traj_write_csv(red, lp_path_join(path, sizeof path, o->out_dir, "reduced.csv"), err);
+  if (rc == LP_OK && !o->reference)
+    rc = lp_traj_write_csv(mb, lp_path_join(path, sizeof path, o->out_dir, "multibody.csv"), err);
   if (rc == LP_OK) {
     cJSON *doc = cJSON_CreateObject();
     cJSON_AddStringToObject(doc, "scenario", desc);
-    lp_summary_to_json(&red_sum, cJSON_AddObjectToObject(doc, "reduced"));
-    if (!o.reference)
-      lp_summary_to_json(&mb_sum, cJSON_AddObjectToObject(doc, "multibody"));
-    lp_compare_report_to_json(&rep, name_a, name_b, cJSON_AddObjectToObject(doc, "divergence"));
-    rc = lp_json_write_file(doc, lp_path_join(path, sizeof path, o.out_dir, "report.json"), &err);
+    lp_summary_to_json(red_sum, cJSON_AddObjectToObject(doc, "reduced"));
+    if (!o->reference)
+      lp_summary_to_json(mb_sum, cJSON_AddObjectToObject(doc, "multibody"));
+    lp_compare_report_to_json(rep, name_a, name_b, cJSON_AddObjectToObject(doc, "divergence"));
+    rc = lp_json_write_file(doc, lp_path_join(path, sizeof path, o->out_dir, "report.json"), err);
     cJSON_Delete(doc);
   }
   if (rc == LP_OK) {
-    char label_b[64];
-    snprintf(label_b, sizeof label_b, "%s", o.reference ? "reference" : "multibody");
     char label_a[96];
-    snprintf(label_a, sizeof label_a, "reduced (%s)", lp_preset_name(sc.reduced.preset));
-    rc = lp_compare_plot(&red, &mb, &rep, label_a, label_b,
-                         lp_path_join(path, sizeof path, o.out_dir, "validation.png"), &err);
+    snprintf(label_a, sizeof label_a, "reduced (%s)", lp_preset_name(sc->reduced.preset));
+    rc = lp_compare_plot(red, mb, rep, label_a, o->reference ? "reference" : "multibody",
+                         lp_path_join(path, sizeof path, o->out_dir, "validation.png"), err);
+  }
+  return rc;
+}
+
+int lp_cli_cmd_validate(void *opts, lp_error *err) {
+  validate_opts *o = opts;
+  o->req.runs_multibody = !o->reference;
+  lp_scenario sc;
+  char desc[512];
+  if (lp_scenario_build(&o->req, LP_BASE_EXPERIMENT, &sc, desc, sizeof desc, err))
+    return err->code;
+  char path[4200];
+  if (lp_make_dirs(o->out_dir, err) ||
+      lp_output_probe(lp_path_join(path, sizeof path, o->out_dir, "report.json"), err) ||
+      (o->ablate &&
+       (lp_make_dirs(o->ablation_dir, err) ||
+        lp_output_probe(lp_path_join(path, sizeof path, o->ablation_dir, "ablation.md"), err))) ||
+      lp_reduced_workspace_init(&ws, err))
+    return err->code;
+  lp_traj red = {0}, mb = {0}, nodes = {0};
+  lp_run_summary red_sum, mb_sum;
+  int rc = run_models(o, &sc, desc, &red, &red_sum, &mb, &mb_sum, &nodes, err);
+  lp_compare_report rep;
+  if (rc == LP_OK)
+    rc = lp_compare_trajectories(&red, &mb, &o->tol, &rep, err);
+  if (rc == LP_OK) {
+    printf("\n== divergence (B - A)\n");
+    lp_compare_report_print(&rep, "reduced", o->reference ? o->reference : "multibody", stdout);
+    rc = write_outputs(o, &sc, desc, &red, &red_sum, &mb, &mb_sum, &rep, err);
   }
   if (rc == LP_OK)
-    rc = write_animation(&o, &sc, &red, &red_sum, &mb, o.reference ? NULL : &nodes, &err);
+    rc = write_animation(o, &sc, &red, &red_sum, &mb, o->reference ? NULL : &nodes, err);
   if (rc == LP_OK)
     printf("\nwrote %s/: reduced.csv%s, report.json, validation.png, validation.gif, "
            "validation_frame.png\n",
-           o.out_dir, o.reference ? "" : ", multibody.csv");
-  if (rc == LP_OK && o.ablate) {
+           o->out_dir, o->reference ? "" : ", multibody.csv");
+  if (rc == LP_OK && o->ablate) {
     printf("\n== ablation\n");
-    rc = write_ablation(&o, &sc, &mb, mb_name, &err);
+    rc = write_ablation(o, &sc, &mb, o->reference ? o->reference : "the multibody chain", err);
   }
   if (rc == LP_OK && rep.exceeded_any)
-    lp_fail(&err, LP_EXCEEDED, "the models diverge beyond a --tol tolerance");
+    rc = lp_fail(err, LP_EXCEEDED, "the models diverge beyond a --tol tolerance");
   lp_traj_free(&red);
   lp_traj_free(&mb);
   lp_traj_free(&nodes);
   lp_reduced_workspace_free(&ws);
-  return lp_cli_report(&err);
+  return rc;
 }

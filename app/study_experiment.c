@@ -15,7 +15,8 @@
 #include <string.h>
 
 #include "atomic_file.h"
-#include "cli_common.h"
+#include "commands.h"
+#include "data_dir.h"
 #include "fit_report.h"
 #include "plot.h"
 #include "sensitivity.h"
@@ -198,117 +199,71 @@ static void md_params(FILE *md, const hypothesis *h, const outcome *o, const lp_
   (void)h;
 }
 
-int lp_study_experiment(int argc, char **argv) {
-  lp_error err;
-  lp_error_clear(&err);
-  const char *out_dir = "results/experiment", *data_path = NULL, *models = "both";
-  int segments = 150;
-  for (int i = 2; i < argc; i++) {
-    const char *a = argv[i], *v = lp_cli_value(argc, argv, &i, &err);
-    if (!v)
-      return lp_cli_report(&err);
-    if (strcmp(a, "--out-dir") == 0)
-      out_dir = v;
-    else if (strcmp(a, "--data") == 0)
-      data_path = v;
-    else if (strcmp(a, "--models") == 0 &&
-             (!strcmp(v, "reduced") || !strcmp(v, "multibody") || !strcmp(v, "both")))
-      models = v;
-    else if (strcmp(a, "--segments") == 0) {
-      long n; /* the bounds of multibody.segments */
-      if (lp_cli_count(a, v, 2, 100000, &n, &err) != LP_OK)
-        return lp_cli_report(&err);
-      segments = (int)n;
-    } else {
-      lp_fail(&err, LP_BAD_INPUT,
-              "usage: lp study experiment [--out-dir DIR] [--data FILE] "
-              "[--models reduced|multibody|both] [--segments N] ('%s %s')",
-              a, v);
-      return lp_cli_report(&err);
-    }
-  }
-  char table[4096];
-  const char *data_name = data_path; /* as the table names it */
-  if (!data_path) {
-    snprintf(table, sizeof table, "%s/reference/paper_table.csv", LP_SOURCE_DIR);
-    data_path = table;
-    data_name = "reference/paper_table.csv";
-  }
-  char path[4200], fits[4200];
-  lp_path_join(fits, sizeof fits, out_dir, "fits");
-  if (lp_make_dirs(fits, &err) != LP_OK)
-    return lp_cli_report(&err);
-  const char *outs[] = {"hypotheses.md", "hypotheses.csv", "experiment_rows.png",
-                        "sensitivities.md"};
-  for (size_t k = 0; k < sizeof outs / sizeof *outs; k++)
-    if (lp_output_probe(lp_path_join(path, sizeof path, out_dir, outs[k]), &err) != LP_OK)
-      return lp_cli_report(&err);
-  static lp_dataset data[2];
-  lp_data_options dopt;
-  for (int r = 0; r < 2; r++) {
-    memset(&dopt, 0, sizeof dopt);
-    dopt.reading = r ? LP_MEASURE_DEPTH : LP_MEASURE_DROP;
-    memset(&data[r], 0, sizeof data[r]);
-    if (lp_data_read(&data[r], data_path, &dopt, &err) != LP_OK)
-      return lp_cli_report(&err);
-  }
-  static outcome out[NHYP];
-  static lp_fit_model fm[NHYP];
-  int run[NHYP] = {0};
+/* One run of the study: its data (both readings) and every hypothesis' fit. */
+typedef struct study_run {
+  const char *out_dir, *data_name, *models;
+  int segments;
+  lp_dataset data[2]; /* the drop reading, the depth reading */
+  outcome out[NHYP];
+  lp_fit_model fm[NHYP];
+  int run[NHYP];
+} study_run;
+
+/* Fits every hypothesis of the models asked for; each fit's JSON goes to fits/. */
+static void fit_hypotheses(study_run *c) {
+  char path[4200];
   for (size_t h = 0; h < NHYP; h++) {
     const hypothesis *hy = &hypotheses[h];
-    run[h] = strcmp(models, "both") == 0 ||
-             (strcmp(models, "reduced") == 0) == (hy->model == LP_MODEL_REDUCED);
-    if (!run[h])
+    c->run[h] = strcmp(c->models, "both") == 0 ||
+                (strcmp(c->models, "reduced") == 0) == (hy->model == LP_MODEL_REDUCED);
+    if (!c->run[h])
       continue;
     lp_error e;
     lp_error_clear(&e);
-    memset(&fm[h], 0, sizeof fm[h]);
-    fm[h].model = hy->model;
-    fm[h].jac = LP_JAC_SENSITIVITIES;
-    fm[h].data = &data[hy->reading == LP_MEASURE_DEPTH];
-    int rc = build_scenario(hy, segments, &fm[h].base, &e);
+    memset(&c->fm[h], 0, sizeof c->fm[h]);
+    c->fm[h].model = hy->model;
+    c->fm[h].jac = LP_JAC_SENSITIVITIES;
+    c->fm[h].data = &c->data[hy->reading == LP_MEASURE_DEPTH];
+    int rc = build_scenario(hy, c->segments, &c->fm[h].base, &e);
     for (int k = 0; rc == LP_OK && k < MAX_FREE && hy->free[k]; k++)
-      rc = lp_fit_param_parse(hy->free[k], &fm[h].par[fm[h].np++], &e);
+      rc = lp_fit_param_parse(hy->free[k], &c->fm[h].par[c->fm[h].np++], &e);
     if (rc == LP_OK)
-      rc = lp_fit_model_prepare(&fm[h], &e);
+      rc = lp_fit_model_prepare(&c->fm[h], &e);
     lp_fit_options fo;
     lp_fit_options_default(&fo, hy->model);
     fo.quiet = 1;
     double theta0[LP_FIT_MAX_PARAMS];
-    for (int j = 0; j < fm[h].np; j++)
-      theta0[j] = lp_key_get_number(&fm[h].base, fm[h].par[j].key);
+    for (int j = 0; j < c->fm[h].np; j++)
+      theta0[j] = lp_key_get_number(&c->fm[h].base, c->fm[h].par[j].key);
     fprintf(stderr, "lp study experiment: %s (%s), %s ...\n", hy->id, lp_model_name(hy->model),
             hy->label);
     if (rc == LP_OK)
-      rc = lp_fit_run(&fm[h], theta0, &fo, &out[h].res, &e);
+      rc = lp_fit_run(&c->fm[h], theta0, &fo, &c->out[h].res, &e);
     if (rc == LP_OK)
-      rc = row_bands(&fm[h], &out[h].res, hy->reading, out[h].row_model, out[h].row_band, &e);
-    out[h].rc = rc;
-    out[h].runs = fm[h].runs;
-    snprintf(out[h].message, sizeof out[h].message, "%s", rc ? e.msg : "");
+      rc = row_bands(&c->fm[h], &c->out[h].res, hy->reading, c->out[h].row_model,
+                     c->out[h].row_band, &e);
+    c->out[h].rc = rc;
+    c->out[h].runs = c->fm[h].runs;
+    snprintf(c->out[h].message, sizeof c->out[h].message, "%s", rc ? e.msg : "");
     if (rc == LP_OK) {
       char variant[256];
       snprintf(variant, sizeof variant, "%s: %s", hy->id, hy->label);
-      cJSON *doc = lp_fit_json(&fm[h], &out[h].res, variant);
+      cJSON *doc = lp_fit_json(&c->fm[h], &c->out[h].res, variant);
       char name[64];
       snprintf(name, sizeof name, "fits/%s.json", hy->id);
-      lp_json_write_file(doc, lp_path_join(path, sizeof path, out_dir, name), &e);
+      lp_json_write_file(doc, lp_path_join(path, sizeof path, c->out_dir, name), &e);
       cJSON_Delete(doc);
-      fprintf(stderr, "  chi2/dof %.3g, %ld runs, %.1f s\n", out[h].res.chi2 / out[h].res.dof,
-              fm[h].runs, out[h].res.wall_seconds);
+      fprintf(stderr, "  chi2/dof %.3g, %ld runs, %.1f s\n", c->out[h].res.chi2 / c->out[h].res.dof,
+              c->fm[h].runs, c->out[h].res.wall_seconds);
     } else {
       fprintf(stderr, "  failed: %s\n", e.msg);
     }
   }
-  /* The table. */
-  const lp_dataset *ds = &data[0];
-  FILE *md = fopen(lp_path_join(path, sizeof path, out_dir, "hypotheses.md"), "w");
-  FILE *csv = fopen(lp_path_join(path, sizeof path, out_dir, "hypotheses.csv"), "w");
-  if (!md || !csv) {
-    lp_fail(&err, LP_BAD_INPUT, "%s: cannot write the tables", out_dir);
-    return lp_cli_report(&err);
-  }
+}
+
+/* hypotheses.md's table and hypotheses.csv. */
+static void write_tables(study_run *c, FILE *md, FILE *csv) {
+  const lp_dataset *ds = &c->data[0];
   fprintf(md,
           "# Fits to the report's 24 trials\n\nRegenerate with `lp study experiment` "
           "(`--out-dir results/experiment`; the chain's fits take about half an hour on 2 "
@@ -319,7 +274,7 @@ int lp_study_experiment(int argc, char **argv) {
           "Each fit is weighted least squares (GSL Levenberg-Marquardt); errors are the "
           "linearised standard errors. Every fit's JSON (values, errors, correlations, each "
           "trial's residual) is in `fits/`.\n\n",
-          data_name, segments);
+          c->data_name, c->segments);
   fprintf(md, "| id | model | hypothesis | fitted (value +- standard error) | chi2/dof | p | "
               "model at M/m");
   for (size_t g = 0; g < ds->ngroups; g++)
@@ -339,17 +294,17 @@ int lp_study_experiment(int argc, char **argv) {
     fprintf(csv, ",model_%g,band_%g", ds->groups[g].mass_ratio, ds->groups[g].mass_ratio);
   fprintf(csv, "\n");
   for (size_t h = 0; h < NHYP; h++) {
-    if (!run[h])
+    if (!c->run[h])
       continue;
     const hypothesis *hy = &hypotheses[h];
-    const outcome *o = &out[h];
+    const outcome *o = &c->out[h];
     fprintf(md, "| %s | %s | %s%s | ", hy->id, lp_model_name(hy->model), hy->label,
             hy->reading == LP_MEASURE_DEPTH ? " (depth)" : "");
     if (o->rc) {
       fprintf(md, "failed: %s | | | |\n", o->message);
       continue;
     }
-    md_params(md, hy, o, &fm[h]);
+    md_params(md, hy, o, &c->fm[h]);
     fprintf(md, "%s | %.3g | %.2g |", o->res.converged ? "" : " (NOT converged)",
             o->res.chi2 / o->res.dof, o->res.p_value);
     for (size_t g = 0; g < ds->ngroups; g++)
@@ -357,8 +312,8 @@ int lp_study_experiment(int argc, char **argv) {
     fprintf(md, " |\n");
     fprintf(csv, "%s,%s,\"%s\",%s,\"", hy->id, lp_model_name(hy->model), hy->label,
             hy->reading == LP_MEASURE_DEPTH ? "depth" : "drop");
-    for (int j = 0; j < fm[h].np; j++)
-      fprintf(csv, "%s%s=%.6g+-%.3g", j ? "; " : "", fm[h].par[j].name, o->res.value[j],
+    for (int j = 0; j < c->fm[h].np; j++)
+      fprintf(csv, "%s%s=%.6g+-%.3g", j ? "; " : "", c->fm[h].par[j].name, o->res.value[j],
               o->res.error[j]);
     fprintf(csv, "\",%.6g,%d,%.4g,%d", o->res.chi2, o->res.dof, o->res.p_value, o->res.converged);
     for (size_t g = 0; g < ds->ngroups; g++)
@@ -367,9 +322,13 @@ int lp_study_experiment(int argc, char **argv) {
   }
   fprintf(md, "\nThe depth rows (reading B) compare the model's depth below the rod axis at "
               "arrest, 0.67 m - L - r sigma0 + drop, with the table's values.\n");
-  fclose(csv);
-  /* The figure: the trials and each fit's rows with their bands, one panel
-   * per model. */
+}
+
+/* The figure: the trials and each fit's rows with their bands, one panel per
+ * model. */
+static void write_figure(study_run *c, lp_error *err) {
+  const lp_dataset *ds = &c->data[0];
+  char path[4200];
   lp_panel panels[2];
   static lp_series se[2][NHYP + 2];
   static double xs[2][NHYP + 2][8], ys[2][NHYP + 2][8], es[2][NHYP + 2][8];
@@ -387,14 +346,14 @@ int lp_study_experiment(int argc, char **argv) {
         (lp_series){tx, ty, NULL, ntr, "trials (the table's values)", LP_SERIES_POINTS, 7};
     int colour = 1, nh = 0;
     for (size_t h = 0; h < NHYP; h++) {
-      if (!run[h] || out[h].rc || (int)hypotheses[h].model != m)
+      if (!c->run[h] || c->out[h].rc || (int)hypotheses[h].model != m)
         continue;
       double off = 0.25 * (nh++ - 3);
       int q = ns++;
       for (size_t g = 0; g < ds->ngroups && g < 8; g++) {
         xs[m][q][g] = ds->groups[g].mass_ratio + off;
-        ys[m][q][g] = out[h].row_model[g];
-        es[m][q][g] = out[h].row_band[g];
+        ys[m][q][g] = c->out[h].row_model[g];
+        es[m][q][g] = c->out[h].row_band[g];
       }
       se[m][q] = (lp_series){
           xs[m][q], ys[m][q], es[m][q], ds->ngroups, hypotheses[h].id, LP_SERIES_ERRORBARS, colour};
@@ -410,11 +369,15 @@ int lp_study_experiment(int argc, char **argv) {
         titles[m], "M/m", "drop (or depth) at arrest (m)", se[m], (size_t)ns, 0, 0, 1, 0.65};
   }
   if (npanels)
-    lp_plot_write(lp_path_join(path, sizeof path, out_dir, "experiment_rows.png"), panels,
-                  (size_t)npanels, npanels, 900 * npanels, 1200, &err);
-  /* The mu each row wants on its own (the reduced model, corrected): a
-   * friction that depended on the load would show as a trend here. */
-  if (strcmp(models, "multibody") != 0) {
+    lp_plot_write(lp_path_join(path, sizeof path, c->out_dir, "experiment_rows.png"), panels,
+                  (size_t)npanels, npanels, 900 * npanels, 1200, err);
+}
+
+/* The mu each row wants on its own (the reduced model, corrected): a
+ * friction that depended on the load would show as a trend here. */
+static void row_frictions(study_run *c, FILE *md) {
+  const lp_dataset *ds = &c->data[0];
+  if (strcmp(c->models, "multibody") != 0) {
     fprintf(md, "\n## The friction each row wants on its own\n\nThe reduced model (`corrected`) "
                 "fitted to one row's six trials at a time, rod.mu free; T is the heavy bob's "
                 "weight M g, the tension the wrap holds at the catch.\n\n| M/m | T = M g (N) | "
@@ -433,7 +396,7 @@ int lp_study_experiment(int argc, char **argv) {
       rm.data = &row;
       lp_error e;
       lp_error_clear(&e);
-      int rc = build_scenario(&hypotheses[0], segments, &rm.base, &e);
+      int rc = build_scenario(&hypotheses[0], c->segments, &rm.base, &e);
       if (rc == LP_OK)
         rc = lp_fit_param_parse("rod.mu=0.001:3", &rm.par[rm.np++], &e);
       if (rc == LP_OK)
@@ -458,9 +421,14 @@ int lp_study_experiment(int argc, char **argv) {
       free(row.d);
     }
   }
-  /* Which measurement tells the hypotheses apart: the reduced model's
-   * elasticities at each row, from CVODES. */
-  FILE *sm = fopen(lp_path_join(path, sizeof path, out_dir, "sensitivities.md"), "w");
+}
+
+/* Which measurement tells the hypotheses apart: the reduced model's
+ * elasticities at each row, from CVODES. */
+static void write_sensitivities(study_run *c) {
+  const lp_dataset *ds = &c->data[0];
+  char path[4200];
+  FILE *sm = fopen(lp_path_join(path, sizeof path, c->out_dir, "sensitivities.md"), "w");
   if (sm) {
     fprintf(sm, "# Elasticities of the drop at arrest, (key / drop) d drop / d key\n\n"
                 "The reduced model (`corrected`) at the experiment's setup, from CVODES' "
@@ -497,18 +465,76 @@ int lp_study_experiment(int argc, char **argv) {
             "\n(with air drag on at its plausible default: Cd 0.47, clay bobs, 1.204 kg/m^3)\n");
     fclose(sm);
   }
-  fclose(md);
-  for (size_t h = 0; h < NHYP; h++) {
-    if (!run[h])
-      continue;
-    lp_fit_result_free(&out[h].res);
-    lp_fit_model_free(&fm[h]);
+}
+
+static int read_data(study_run *c, const char *path, lp_error *err) {
+  for (int r = 0; r < 2; r++) {
+    lp_data_options dopt;
+    memset(&dopt, 0, sizeof dopt);
+    dopt.reading = r ? LP_MEASURE_DEPTH : LP_MEASURE_DROP;
+    if (lp_data_read(&c->data[r], path, &dopt, err) != LP_OK)
+      return err->code;
   }
-  lp_dataset_free(&data[0]);
-  lp_dataset_free(&data[1]);
-  if (err.code == LP_OK)
+  return LP_OK;
+}
+
+int lp_cli_cmd_study_experiment(void *opts, lp_error *err) {
+  const experiment_opts *o = opts;
+  study_run *c = calloc(1, sizeof *c);
+  if (!c)
+    return lp_fail(err, LP_BAD_INPUT, "out of memory");
+  c->out_dir = o->out_dir;
+  c->models = lp_cli_model_sets[o->models];
+  c->segments = (int)o->segments;
+  char table[4200], path[4200], fits[4200];
+  const char *data_path = o->data_path;
+  c->data_name = data_path; /* as the table names it */
+  int rc = LP_OK;
+  if (!data_path) {
+    rc = lp_data_path(table, sizeof table, "reference/paper_table.csv", err);
+    data_path = table;
+    c->data_name = "reference/paper_table.csv";
+  }
+  if (rc == LP_OK)
+    rc = lp_make_dirs(lp_path_join(fits, sizeof fits, c->out_dir, "fits"), err);
+  const char *outs[] = {"hypotheses.md", "hypotheses.csv", "experiment_rows.png",
+                        "sensitivities.md"};
+  for (size_t k = 0; rc == LP_OK && k < sizeof outs / sizeof *outs; k++)
+    rc = lp_output_probe(lp_path_join(path, sizeof path, c->out_dir, outs[k]), err);
+  if (rc == LP_OK)
+    rc = read_data(c, data_path, err);
+  FILE *md = NULL, *csv = NULL;
+  if (rc == LP_OK) {
+    fit_hypotheses(c);
+    md = fopen(lp_path_join(path, sizeof path, c->out_dir, "hypotheses.md"), "w");
+    csv = fopen(lp_path_join(path, sizeof path, c->out_dir, "hypotheses.csv"), "w");
+    if (!md || !csv)
+      rc = lp_fail(err, LP_BAD_INPUT, "%s: cannot write the tables", c->out_dir);
+  }
+  if (rc == LP_OK) {
+    write_tables(c, md, csv);
+    fclose(csv);
+    csv = NULL;
+    write_figure(c, err);
+    row_frictions(c, md);
+    write_sensitivities(c);
+  }
+  if (md)
+    fclose(md);
+  if (csv)
+    fclose(csv);
+  for (size_t h = 0; h < NHYP; h++) {
+    if (!c->run[h])
+      continue;
+    lp_fit_result_free(&c->out[h].res);
+    lp_fit_model_free(&c->fm[h]);
+  }
+  lp_dataset_free(&c->data[0]);
+  lp_dataset_free(&c->data[1]);
+  free(c);
+  if (rc == LP_OK && err->code == LP_OK)
     printf("wrote %s/: hypotheses.md, hypotheses.csv, experiment_rows.png, sensitivities.md, "
            "fits/\n",
-           out_dir);
-  return lp_cli_report(&err);
+           o->out_dir);
+  return err->code;
 }

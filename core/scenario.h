@@ -118,10 +118,10 @@ typedef struct lp_scenario {
   /* the bow of the free string at release (multibody) */
   double bend; /* m, sagitta below the line from the rod to the light bob; 0: straight */
   /* [run] */
-  double t_end;     /* s */
-  double output_dt; /* s */
+  double t_end;       /* s */
+  double output_dt;   /* s */
   int stop_at_arrest; /* 1: the run ends when the heavy bob first comes to rest */
-  double g;         /* m/s^2 */
+  double g;           /* m/s^2 */
   /* [air] quadratic drag on both bobs and the string (core/drag.h) */
   int air_drag;       /* switch */
   double air_density; /* kg/m^3 */
@@ -133,6 +133,10 @@ typedef struct lp_scenario {
 
 /* Which built-in scenario to start from when no file is given. */
 typedef enum { LP_BASE_SCRIPT, LP_BASE_EXPERIMENT } lp_base;
+
+/* The setup a preset is made for: the script's for paper-code and paper, the
+ * experiment's for the corrected presets. */
+lp_base lp_preset_base(lp_preset preset);
 
 /* The published MATLAB script's mass-ratio 7.88 setup (rod radius 0.0003 m,
  * theta0 = +pi/2, preset paper-code). */
@@ -162,6 +166,8 @@ size_t lp_key_count(void);
 const lp_key_def *lp_key_at(size_t i);
 /* NULL when there is no such key. */
 const lp_key_def *lp_key_find(const char *section, const char *name, size_t *index);
+/* 1 if some key lives in [section]. */
+int lp_key_section_known(const char *section);
 
 #define LP_MAX_KEYS 96
 
@@ -183,6 +189,9 @@ int lp_builder_set_value(lp_scenario_builder *b, const char *section, const char
                          const char *value, lp_key_origin origin, lp_error *err);
 /* Resolves preset switches and checks every physical rule; fills *out. */
 int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err);
+/* Where key `index`'s value came from, for messages: "FILE:LINE: [section] key",
+ * "--set section.key (argument N)" or "built-in default [section] key". */
+void lp_builder_describe_origin(const lp_scenario_builder *b, size_t index, char *buf, size_t n);
 
 /* Fills switches the user left unset from the preset. */
 void lp_reduced_resolve(lp_reduced_config *rc);

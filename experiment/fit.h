@@ -49,8 +49,8 @@ typedef struct lp_fit_result {
   int nstarts;
   lp_fit_start starts[LP_FIT_MAX_STARTS];
   size_t n;
-  double *model;    /* model value of each datum at the optimum */
-  double *residual; /* (model - measured) / sigma, sigma = 1 in data units when estimated */
+  double *model;     /* model value of each datum at the optimum */
+  double *residual;  /* (model - measured) / sigma, sigma = 1 in data units when estimated */
   long failed_steps; /* trial steps whose model run failed, rejected as steps of huge chi2 */
   double wall_seconds;
 } lp_fit_result;

@@ -1,11 +1,15 @@
 #include "sensitivity.h"
 
+#include <cjson/cJSON.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+
+#include "summary.h"
 
 int lp_sensitivity_physical_keys(lp_model_kind model, const lp_key_def **keys, int max) {
   (void)model;
@@ -147,4 +151,29 @@ int lp_sensitivity_run(lp_model_kind model, const lp_scenario *scenario, lp_sens
   for (int i = 0; i < s->nk; i++)
     s->elasticity[i] = s->drop != 0 ? s->value[i] / s->drop * s->d_drop[i] : NAN;
   return rc;
+}
+
+cJSON *lp_sensitivity_json(const lp_sensitivity *s, const lp_sensitivity *check,
+                           lp_model_kind model) {
+  cJSON *doc = cJSON_CreateObject();
+  cJSON_AddStringToObject(doc, "model", lp_model_name(model));
+  cJSON_AddStringToObject(doc, "output", s->arrested ? "arrest_drop" : "final_drop");
+  lp_json_number(doc, "drop", s->drop);
+  lp_json_number(doc, "arrest_time", s->arrest_time);
+  cJSON_AddStringToObject(doc, "method", s->method);
+  cJSON *arr = cJSON_AddArrayToObject(doc, "sensitivities");
+  for (int i = 0; i < s->nk; i++) {
+    char name[96];
+    snprintf(name, sizeof name, "%s.%s", s->key[i]->section, s->key[i]->name);
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "key", name);
+    lp_json_number(o, "value", s->value[i]);
+    lp_json_number(o, "derivative", s->d_drop[i]);
+    lp_json_number(o, "elasticity", s->elasticity[i]);
+    lp_json_number(o, "d_arrest_time", s->d_time[i]);
+    if (check)
+      lp_json_number(o, "derivative_differences", check->d_drop[i]);
+    cJSON_AddItemToArray(arr, o);
+  }
+  return doc;
 }

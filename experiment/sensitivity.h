@@ -36,4 +36,10 @@ int lp_sensitivity_physical_keys(lp_model_kind model, const lp_key_def **keys, i
 int lp_sensitivity_run(lp_model_kind model, const lp_scenario *sc, lp_sensitivity *s,
                        int differences, double rel_step, int threads, lp_error *err);
 
+struct cJSON;
+/* The report `lp sensitivity --json` writes; check (may be NULL) adds the
+ * central differences beside each derivative. */
+struct cJSON *lp_sensitivity_json(const lp_sensitivity *s, const lp_sensitivity *check,
+                                  lp_model_kind model);
+
 #endif

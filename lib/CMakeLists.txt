@@ -1,23 +1,19 @@
-# liblp: the models, compare, the scenario loader, the animation, the fits
-# (experiment/) and the sweep
-# engine as one shared library with the public API of include/lp/lp.h. The
-# modules stay static libraries in their folders (the tests link those); their
-# objects are built PIC and linked into liblp here, with the third-party
-# libraries each one links (so a dependency added to a module follows).
-set(LP_LIBRARY_PARTS lp_core lp_reduced lp_multibody lp_compare lp_animate lp_experiment)
-add_library(liblp SHARED lp_api.c ${PROJECT_SOURCE_DIR}/app/cli_common.c
-                         ${PROJECT_SOURCE_DIR}/app/run_model.c ${PROJECT_SOURCE_DIR}/app/sweep.c)
-# For code built against the modules' internal headers on top of liblp (lp).
-add_library(lp_internal INTERFACE)
-target_include_directories(lp_internal INTERFACE ${PROJECT_SOURCE_DIR}/app)
+# liblp: the modules (core, the models, compare, animate, the runner and the
+# experiment) as one shared library with the public API of include/lp/lp.h.
+# The modules stay static libraries in their folders (lp and the tests link
+# those); their objects are built PIC with hidden visibility and linked into
+# liblp here, with the third-party libraries each one links, so that liblp
+# exports the names lp.h declares and nothing else (ctest api.exports).
+set(LP_LIBRARY_PARTS lp_core lp_reduced lp_multibody lp_compare lp_animate lp_runner
+                     lp_experiment)
+add_library(liblp SHARED lp_api.c)
 foreach(part ${LP_LIBRARY_PARTS})
   target_sources(liblp PRIVATE $<TARGET_OBJECTS:${part}>)
-  target_include_directories(lp_internal
-                             INTERFACE $<TARGET_PROPERTY:${part},INTERFACE_INCLUDE_DIRECTORIES>)
+  target_include_directories(liblp
+                             PRIVATE $<TARGET_PROPERTY:${part},INTERFACE_INCLUDE_DIRECTORIES>)
   target_link_libraries(
-    lp_internal INTERFACE "$<FILTER:$<TARGET_PROPERTY:${part},INTERFACE_LINK_LIBRARIES>,EXCLUDE,^lp_>")
+    liblp PRIVATE "$<FILTER:$<TARGET_PROPERTY:${part},INTERFACE_LINK_LIBRARIES>,EXCLUDE,^lp_>")
 endforeach()
-target_link_libraries(liblp PRIVATE lp_internal)
 target_include_directories(liblp PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Calls between liblp's own functions bind inside it (no PLT), as in a static build.

@@ -2,18 +2,17 @@
  * same scenario builder, runs, writer, compare and sweep engine as the CLI,
  * so that a program (and the Python package) gets the CLI's numbers, bytes
  * and messages. */
+#define LP_BUILDING_LIBRARY
 #include "lp/lp.h"
 
 #include <cjson/cJSON.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
-#include "cli_common.h"
 #include "compare.h"
 #include "run_model.h"
+#include "scenario_request.h"
 #include "sweep.h"
 
 struct lp_config {
@@ -79,12 +78,12 @@ lp_config *lp_config_build(const char *model, const char *scenario_file, const c
     report(st, &err);
     return NULL;
   }
-  if (nsets > LP_CLI_MAX_SETS) {
-    lp_fail(&err, LP_BAD_INPUT, "too many --set options (at most %d)", LP_CLI_MAX_SETS);
+  if (nsets > LP_REQUEST_MAX_SETS) {
+    lp_fail(&err, LP_BAD_INPUT, "too many --set options (at most %d)", LP_REQUEST_MAX_SETS);
     report(st, &err);
     return NULL;
   }
-  lp_cli_scenario *o = calloc(1, sizeof *o);
+  lp_scenario_request *o = calloc(1, sizeof *o);
   lp_config *cfg = calloc(1, sizeof *cfg);
   if (!o || !cfg) {
     free(o), free(cfg);
@@ -102,7 +101,7 @@ lp_config *lp_config_build(const char *model, const char *scenario_file, const c
   o->nsets = (int)nsets;
   cfg->models = models;
   lp_base base = models & LP_SWEEP_MULTIBODY ? LP_BASE_EXPERIMENT : LP_BASE_SCRIPT;
-  int rc = lp_cli_build_scenario(o, base, &cfg->sc, cfg->desc, sizeof cfg->desc, &err);
+  int rc = lp_scenario_build(o, base, &cfg->sc, cfg->desc, sizeof cfg->desc, &err);
   free(o);
   report(st, &err);
   if (rc != LP_OK) {
@@ -354,43 +353,6 @@ const char *lp_sweep_job_column_name(const lp_sweep_job *job, size_t col) {
   return col < job->sw.ncols ? job->sw.header[col] : NULL;
 }
 
-typedef struct sweep_worker {
-  lp_sweep_job *job;
-  pthread_mutex_t *lock;
-  size_t *next;
-  int failed; /* the thread's workspace could not be made */
-  lp_error err;
-} sweep_worker;
-
-static void *sweep_thread(void *arg) {
-  sweep_worker *w = arg;
-  lp_sweep_job *job = w->job;
-  lp_reduced_workspace ws;
-  lp_error_clear(&w->err);
-  if (lp_reduced_workspace_init(&ws, &w->err) != LP_OK) {
-    w->failed = 1;
-    lp_reduced_workspace_free(&ws);
-    return NULL;
-  }
-  for (;;) {
-    pthread_mutex_lock(w->lock);
-    size_t i = (*w->next)++;
-    pthread_mutex_unlock(w->lock);
-    if (i >= job->sw.npoints)
-      break;
-    char **cells = calloc(job->sw.ncols, sizeof *cells);
-    if (!cells) {
-      w->failed = 1;
-      lp_fail(&w->err, LP_SIM_FAILED, "out of memory for sweep point %zu", i);
-      break;
-    }
-    lp_sweep_point(&job->sw, i, &ws, cells);
-    job->rows[i] = cells;
-  }
-  lp_reduced_workspace_free(&ws);
-  return NULL;
-}
-
 static void free_rows(lp_sweep_job *job) {
   if (!job->rows)
     return;
@@ -409,37 +371,10 @@ int lp_sweep_job_run(lp_sweep_job *job, int threads, lp_status *st) {
   lp_error err;
   lp_error_clear(&err);
   free_rows(job);
-  if (threads <= 0) {
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    threads = n > 0 ? (int)n : 1;
-  }
-  if ((size_t)threads > job->sw.npoints)
-    threads = (int)job->sw.npoints;
-  job->rows = calloc(job->sw.npoints, sizeof *job->rows);
-  sweep_worker *w = calloc((size_t)threads, sizeof *w);
-  pthread_t *tid = calloc((size_t)threads, sizeof *tid);
-  if (!job->rows || !w || !tid) {
-    free(w), free(tid);
+  job->rows = calloc(job->sw.npoints + 1, sizeof *job->rows);
+  if (!job->rows)
     return lp_fail(&err, LP_SIM_FAILED, "out of memory"), report(st, &err);
-  }
-  pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
-  size_t next = 0;
-  int started = 0;
-  for (int k = 0; k < threads; k++) {
-    w[k] = (sweep_worker){job, &lock, &next, 0, {0, ""}};
-    if (k > 0 && pthread_create(&tid[k], NULL, sweep_thread, &w[k]) != 0)
-      break; /* the threads already started share the points */
-    started = k + 1;
-  }
-  sweep_thread(&w[0]);
-  for (int k = 1; k < started; k++)
-    pthread_join(tid[k], NULL);
-  for (int k = 0; k < started; k++)
-    if (w[k].failed)
-      lp_fail(&err, w[k].err.code ? w[k].err.code : LP_SIM_FAILED, "%s", w[k].err.msg);
-  free(w);
-  free(tid);
-  if (err.code != LP_OK)
+  if (lp_sweep_run_in_memory(&job->sw, threads, job->rows, &err) != LP_OK)
     free_rows(job);
   return report(st, &err);
 }

@@ -37,7 +37,7 @@ endforeach()
 # ASan build python loads the sanitizer runtimes first (LD_PRELOAD) and skips
 # the long runs; LeakSanitizer checks liblp's allocations at exit.
 set(py_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "LP_CLI=$<TARGET_FILE:lp>"
-           "LP_SOURCE_DIR=${PROJECT_SOURCE_DIR}" PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
+           PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
 if(LP_SANITIZE)
   execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
                   OUTPUT_VARIABLE asan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libode-dev libsundials-dev libcsv-dev libinih-dev libcjson-dev
   libplplot-dev plplot-driver-cairo libgd-dev libgsl-dev
-  python3 parallel valgrind
+  python3 parallel valgrind help2man
 )
 # Optional groups: `setup.sh fuzz` adds clang's libFuzzer and clang's OpenMP
 # runtime (SUNDIALS' CMake config asks for OpenMP even with LP_OPENMP=OFF, and

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # cmake --install into a temporary prefix, then from there: the layout (lp,
 # liblp with its SONAME, the header, pkg-config and CMake files, the Python
-# package), the README's C example built with pkg-config and with
-# find_package, its numbers against the installed lp, and the pytest suite
-# on the installed package (LP_PYTEST_QUICK=1: without the long runs).
+# package, the data, the man page and the completion), the installed lp
+# moved to another prefix and run from another folder with the source and
+# build trees out of its reach (lp paper, validate, keys, a fit of the
+# installed reference table), the README's C example built with pkg-config
+# and with find_package, its numbers against the installed lp, and the
+# pytest suite on the installed package (LP_PYTEST_QUICK=1: without the long
+# runs).
 #   install_case.sh BUILD_DIR SOURCE_DIR PYTHON PYTHON_DIR
 set -eu
 build=$1 src=$2 python=$3 pydir=$4
@@ -22,9 +26,55 @@ soname=$(objdump -p "$libdir/liblp.so.1" | awk '/SONAME/ {print $2}')
 [ "$soname" = liblp.so.1 ] || fail "SONAME $soname"
 echo "ok   installed lp, liblp ($soname), lp.h, looping-pendulum.pc, CMake config, Python package"
 loaded() { readlink -f "$(ldd "$1" | awk '/liblp.so.1 =>/ {print $3}')"; }
-[ "$(loaded "$prefix/bin/lp")" = "$(readlink -f "$libdir/liblp.so.1")" ] \
-  || fail "the installed lp does not load the installed liblp: $(ldd "$prefix/bin/lp" | grep liblp)"
-echo "ok   the installed lp runs on the installed liblp"
+data=$prefix/share/looping-pendulum
+for f in scenarios/script.ini scenarios/experiment.ini reference/paper_table.csv \
+         examples/fit_tracker.txt bench/bench_scipy.py; do
+  [ -f "$data/$f" ] || fail "no $f under share/looping-pendulum"
+done
+[ -f "$prefix/share/man/man1/lp.1" ] || fail "no man page share/man/man1/lp.1"
+[ -f "$prefix/share/bash-completion/completions/lp" ] || fail "no bash completion"
+echo "ok   data, man page and bash completion installed"
+# lp is the command line over the modules, not a client of liblp.
+ldd "$prefix/bin/lp" | grep -q liblp && fail "the installed lp links liblp: $(ldd "$prefix/bin/lp" | grep liblp)"
+# Nothing in the program or library names the trees it was built from.
+for f in "$prefix/bin/lp" "$libdir/liblp.so.1"; do
+  if strings "$f" | grep -F -e "$src" -e "$(cd "$build" && pwd)" > "$dir/paths.txt"; then
+    fail "$f names the build's trees: $(head -3 "$dir/paths.txt")"
+  fi
+done
+echo "ok   lp and liblp name neither the source nor the build tree"
+
+# The prefix moved elsewhere, run from an empty folder. As root, in a mount
+# namespace whose source tree is an empty tmpfs, so that nothing of the
+# clone is in reach.
+moved=$dir/moved
+cp -a "$prefix" "$moved"
+mkdir "$dir/elsewhere"
+hide() { "$@"; }
+if [ "$(id -u)" = 0 ] && unshare -m true 2> /dev/null; then
+  hide() { unshare -m sh -c 'mount -t tmpfs tmpfs "$0" && exec "$@"' "$src" "$@"; }
+  echo "ok   (the source tree hidden under a tmpfs for the moved lp's runs)"
+fi
+(
+  cd "$dir/elsewhere"
+  hide "$moved/bin/lp" keys > keys.txt || fail "moved lp keys"
+  grep -q '^\[rod\]' keys.txt || fail "lp keys printed no [rod] section"
+  hide "$moved/bin/lp" paper --no-multibody --out-dir paper > paper.txt 2>&1 || fail "moved lp paper: $(tail -3 paper.txt)"
+  [ -s paper/paper_table.md ] || fail "lp paper wrote no table"
+  hide "$moved/bin/lp" validate --set multibody.segments=150 --set run.t_end=0.15 --out-dir v > v.txt 2>&1 \
+    || fail "moved lp validate: $(tail -3 v.txt)"
+  [ -s v/validation.png ] && [ -s v/report.json ] || fail "lp validate wrote no plot or report"
+  hide "$moved/bin/lp" fit --data "$moved/share/looping-pendulum/reference/paper_table.csv" \
+    --free rod.mu=0.05:0.6 --quiet --json fit.json > fit.txt 2>&1 || fail "moved lp fit: $(tail -3 fit.txt)"
+  "$python" - <<'PY' || fail "the moved lp's fit of the installed table"
+import json
+r = json.load(open("fit.json"))
+mu = r["parameters"][0]
+# The report's table holds 24 trials (4 mass ratios x 6): 23 dof with mu free.
+assert r["converged"] and r["dof"] == 23 and 0.05 < mu["value"] < 0.6, (r["dof"], mu)
+print("ok   the moved lp (from another folder): keys, paper, validate, fit of the installed table (24 trials, mu %.4f)" % mu["value"])
+PY
+) || exit 1
 
 # The README shows examples/lp_example.c as it is.
 "$python" - "$src/README.md" "$src/examples/lp_example.c" <<'PY' || fail "README's C example differs from examples/lp_example.c"
@@ -69,5 +119,5 @@ export PYTHONPATH="$prefix/$pydir" PYTHONDONTWRITEBYTECODE=1
 where=$("$python" -c "import looping_pendulum as lp; print(lp.__file__); lp.run('reduced')")
 case $where in "$prefix"/*) ;; *) fail "imported $where, not the installed package" ;; esac
 echo "ok   import looping_pendulum from $where"
-LP_CLI="$prefix/bin/lp" LP_SOURCE_DIR="$src" LP_PYTEST_QUICK=1 MPLBACKEND=Agg \
+LP_CLI="$prefix/bin/lp" LP_PYTEST_QUICK=1 MPLBACKEND=Agg \
   "$python" -m pytest -q -p no:cacheprovider "$src/python/tests" || fail "pytest on the installed package"

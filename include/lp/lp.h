@@ -27,12 +27,20 @@
 extern "C" {
 #endif
 
+/* The library's exported names: liblp is built with hidden visibility, so
+ * only what this header declares with LP_API is visible to a program. */
+#if defined(LP_BUILDING_LIBRARY) && defined(__GNUC__)
+#define LP_API __attribute__((visibility("default")))
+#else
+#define LP_API
+#endif
+
 #define LP_VERSION_MAJOR 1
 #define LP_VERSION_MINOR 0
 #define LP_VERSION_PATCH 0
 
 /* "1.0.0": the version of the library that is loaded. */
-const char *lp_version(void);
+LP_API const char *lp_version(void);
 
 /* Status codes: the CLI's exit codes. */
 enum {
@@ -48,7 +56,7 @@ typedef struct lp_status {
 } lp_status;
 
 /* Frees a string returned by the library. */
-void lp_free(void *p);
+LP_API void lp_free(void *p);
 
 /* ---------- scenarios ---------- */
 
@@ -63,36 +71,36 @@ typedef struct lp_config lp_config;
  * share the multibody model's base). scenario_file and preset may be NULL.
  * A rejected value is LP_STATUS_BAD_INPUT with the CLI's message, which names
  * the file and line, or the --set argument's position on that command line. */
-lp_config *lp_config_build(const char *model, const char *scenario_file, const char *preset,
-                           const char *const *sets, size_t nsets, lp_status *st);
-void lp_config_free(lp_config *cfg);
+LP_API lp_config *lp_config_build(const char *model, const char *scenario_file, const char *preset,
+                                  const char *const *sets, size_t nsets, lp_status *st);
+LP_API void lp_config_free(lp_config *cfg);
 /* Where the scenario came from, as the summary's "scenario" line says it. */
-const char *lp_config_description(const lp_config *cfg);
+LP_API const char *lp_config_description(const lp_config *cfg);
 /* A key's value ("section.key") as INI text, into buf. */
-int lp_config_get(const lp_config *cfg, const char *key, char *buf, size_t n, lp_status *st);
+LP_API int lp_config_get(const lp_config *cfg, const char *key, char *buf, size_t n, lp_status *st);
 
 /* Every scenario key as a JSON array of objects {"key", "section", "name",
  * "type", "default", "choices", "doc"} (the defaults of `lp keys`). */
-char *lp_keys_json(void);
+LP_API char *lp_keys_json(void);
 
 /* ---------- tables (trajectories, node positions) ---------- */
 
 typedef struct lp_table lp_table;
 
-size_t lp_table_rows(const lp_table *t);
-size_t lp_table_columns(const lp_table *t);
-const char *lp_table_column_name(const lp_table *t, size_t col);
+LP_API size_t lp_table_rows(const lp_table *t);
+LP_API size_t lp_table_columns(const lp_table *t);
+LP_API const char *lp_table_column_name(const lp_table *t, size_t col);
 /* Column index by name, or -1. */
-long lp_table_column_index(const lp_table *t, const char *name);
+LP_API long lp_table_column_index(const lp_table *t, const char *name);
 /* rows x columns doubles, row-major; valid until the table is freed. */
-const double *lp_table_data(const lp_table *t);
+LP_API const double *lp_table_data(const lp_table *t);
 /* Reads a trajectory CSV with lp compare's checks (required columns,
  * numbers, increasing t). */
-lp_table *lp_table_load(const char *path, lp_status *st);
+LP_API lp_table *lp_table_load(const char *path, lp_status *st);
 /* Writes the table as `lp reduced --out` does (the same bytes): a temporary
  * file renamed into place, so a failure leaves nothing at path. */
-int lp_table_save(const lp_table *t, const char *path, lp_status *st);
-void lp_table_free(lp_table *t);
+LP_API int lp_table_save(const lp_table *t, const char *path, lp_status *st);
+LP_API void lp_table_free(lp_table *t);
 
 /* ---------- runs ---------- */
 
@@ -108,16 +116,16 @@ typedef struct lp_result lp_result;
  * (LP_STATUS_SIM_FAILED, or LP_STATUS_BAD_INPUT for a scenario the chain
  * cannot represent) the result still holds the summary, which says what
  * happened and when, and the rows up to the failure. */
-lp_result *lp_run(const lp_config *cfg, unsigned flags, lp_status *st);
+LP_API lp_result *lp_run(const lp_config *cfg, unsigned flags, lp_status *st);
 /* NULL unless LP_RUN_TRAJECTORY was given. */
-const lp_table *lp_result_trajectory(const lp_result *r);
+LP_API const lp_table *lp_result_trajectory(const lp_result *r);
 /* t, then x_k, y_k of the chain's nodes k = 0 (heavy bob) .. N (light bob);
  * NULL unless LP_RUN_NODES was given to a multibody run. */
-const lp_table *lp_result_nodes(const lp_result *r);
+LP_API const lp_table *lp_result_nodes(const lp_result *r);
 /* The summary as `--json` writes it, and as `lp reduced` prints it. */
-const char *lp_result_summary_json(const lp_result *r);
-const char *lp_result_summary_text(const lp_result *r);
-void lp_result_free(lp_result *r);
+LP_API const char *lp_result_summary_json(const lp_result *r);
+LP_API const char *lp_result_summary_text(const lp_result *r);
+LP_API void lp_result_free(lp_result *r);
 
 /* ---------- compare ---------- */
 
@@ -126,8 +134,9 @@ void lp_result_free(lp_result *r);
  * strings as --tol takes them. Returns the JSON text (lp_free it), or NULL
  * on bad input. st->code is LP_STATUS_EXCEEDED when a given tolerance is
  * exceeded (the JSON is returned all the same). */
-char *lp_compare_json(const lp_table *a, const lp_table *b, const char *name_a, const char *name_b,
-                      const char *const *tols, size_t ntols, lp_status *st);
+LP_API char *lp_compare_json(const lp_table *a, const lp_table *b, const char *name_a,
+                             const char *name_b, const char *const *tols, size_t ntols,
+                             lp_status *st);
 
 /* ---------- sweeps ---------- */
 
@@ -136,17 +145,18 @@ typedef struct lp_sweep_job lp_sweep_job;
 /* The grid of `lp sweep --model M --vary v...` on the config's scenario
  * (its model: reduced, multibody or both). varies are --vary's specs:
  * "key=start:stop:count", "key=start:stop:count:log" or "key=v1,v2,...". */
-lp_sweep_job *lp_sweep_job_new(const lp_config *base, const char *const *varies, size_t nvaries,
-                               const char *const *tols, size_t ntols, lp_status *st);
-size_t lp_sweep_job_points(const lp_sweep_job *job);
-size_t lp_sweep_job_columns(const lp_sweep_job *job);
-const char *lp_sweep_job_column_name(const lp_sweep_job *job, size_t col);
+LP_API lp_sweep_job *lp_sweep_job_new(const lp_config *base, const char *const *varies,
+                                      size_t nvaries, const char *const *tols, size_t ntols,
+                                      lp_status *st);
+LP_API size_t lp_sweep_job_points(const lp_sweep_job *job);
+LP_API size_t lp_sweep_job_columns(const lp_sweep_job *job);
+LP_API const char *lp_sweep_job_column_name(const lp_sweep_job *job, size_t col);
 /* Runs every point on `threads` threads (0: one per core). A point that
  * fails is a row with its status and message, as in lp sweep. */
-int lp_sweep_job_run(lp_sweep_job *job, int threads, lp_status *st);
+LP_API int lp_sweep_job_run(lp_sweep_job *job, int threads, lp_status *st);
 /* A cell of the output (the text lp sweep writes); NULL before the run. */
-const char *lp_sweep_job_cell(const lp_sweep_job *job, size_t point, size_t col);
-void lp_sweep_job_free(lp_sweep_job *job);
+LP_API const char *lp_sweep_job_cell(const lp_sweep_job *job, size_t point, size_t col);
+LP_API void lp_sweep_job_free(lp_sweep_job *job);
 
 #ifdef __cplusplus
 }

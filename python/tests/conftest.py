@@ -1,5 +1,5 @@
 """Shared fixtures: the lp executable the package is compared with (LP_CLI),
-the source tree (LP_SOURCE_DIR), and LP_PYTEST_QUICK=1 to skip the long runs
+the source tree these tests lie in, and LP_PYTEST_QUICK=1 to skip the long runs
 (the installed-prefix pass of the test command)."""
 import os
 import subprocess
@@ -25,7 +25,7 @@ def cli():
 
 @pytest.fixture(scope="session")
 def source_dir():
-    return os.environ.get("LP_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+    return os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 
 
 quick = pytest.mark.skipif(os.environ.get("LP_PYTEST_QUICK") == "1",

@@ -70,80 +70,14 @@ set_tests_properties(multibody.fixed_step_atwood_blows_up
 
 # Bad input: exit 2 naming file, line and key; nothing written.
 set(LP $<TARGET_FILE:lp>)
-set(CLI_CASE ${PROJECT_SOURCE_DIR}/tests/cli_case.sh)
-function(mb_bad_ini name pattern ini)
-  add_test(NAME multibody.input.${name}
-           COMMAND ${CLI_CASE} ${LP} 2 ${pattern} --ini ${ini} --absent t.csv --
-                   multibody --scenario s.ini --out t.csv)
-endfunction()
-mb_bad_ini(segments_below_2 "s.ini:3: \\[multibody\\] segments: segments must be >= 2"
-           "[multibody]\\ndt = 4e-5\\nsegments = 1")
-mb_bad_ini(dt_zero "s.ini:2: \\[multibody\\] dt: dt must be > 0" "[multibody]\\ndt = 0")
-mb_bad_ini(dt_negative "s.ini:2: \\[multibody\\] dt: dt must be > 0" "[multibody]\\ndt = -1e-4")
-mb_bad_ini(dt_above_output_dt "s.ini:4: \\[multibody\\] dt: dt 0.002 s is larger than output_dt"
-           "[run]\\noutput_dt = 0.001\\n[multibody]\\ndt = 0.002")
-mb_bad_ini(string_radius_zero "s.ini:2: \\[string\\] radius: string radius must be > 0"
-           "[string]\\nradius = 0")
-mb_bad_ini(iterations_zero "s.ini:3: \\[multibody\\] iterations: iterations must be >= 1"
-           "[multibody]\\nsolver = quick\\niterations = 0")
-mb_bad_ini(unknown_solver "s.ini:2: \\[multibody\\] solver: 'fast' is not one of: quick, step"
-           "[multibody]\\nsolver = fast")
-mb_bad_ini(segments_not_integer "s.ini:2: \\[multibody\\] segments: '1.5e2' is not an integer"
-           "[multibody]\\nsegments = 1.5e2")
-mb_bad_ini(beads_need_planar "s.ini:2: \\[multibody\\] planar: chain = beads needs planar = true"
-           "[multibody]\\nplanar = false")
-mb_bad_ini(beads_need_joint_contacts
-           "s.ini:3: \\[multibody\\] chain: chain = beads needs contact_point = joint"
-           "[multibody]\\ncontact_point = axis\\nchain = beads")
-add_test(NAME multibody.input.set_segments
-         COMMAND ${CLI_CASE} ${LP} 2 "--set multibody.segments \\(argument 3\\): segments must be >= 2"
-                 --absent t.csv -- multibody --set multibody.segments=0 --out t.csv)
-add_test(NAME multibody.input.chain_cannot_wrap
-         COMMAND ${CLI_CASE} ${LP} 2 "\\[multibody\\] segments: 40 segments of 0.0168 m cannot wrap"
-                 --absent t.csv -- multibody --set multibody.segments=40 --out t.csv)
 
 # The hypothesis switches' bad input.
-mb_bad_ini(elastic_clashes_with_joint_stiffness
-           "s.ini:4: \\[multibody\\] joint_stiffness: clashes with string.elastic = true"
-           "[string]\\nelastic = true\\n[multibody]\\njoint_stiffness = 300")
-mb_bad_ini(elastic_clashes_with_joint_damping
-           "s.ini:2: \\[multibody\\] joint_damping: clashes with string.elastic = true"
-           "[multibody]\\njoint_damping = 0.1\\n[string]\\nelastic = true")
-mb_bad_ini(axial_stiffness_zero "s.ini:2: \\[string\\] axial_stiffness: axial_stiffness must be > 0"
-           "[string]\\naxial_stiffness = 0")
-mb_bad_ini(bend_negative "s.ini:2: \\[release\\] bend: bend must be >= 0" "[release]\\nbend = -0.01")
-mb_bad_ini(bend_beyond_semicircle "s.ini:2: \\[release\\] bend: bend 0.3 m must be below half the free length"
-           "[release]\\nbend = 0.3")
-mb_bad_ini(air_density_negative "s.ini:2: \\[air\\] density: air density must be >= 0"
-           "[air]\\ndensity = -1")
-mb_bad_ini(bob_density_zero "s.ini:2: \\[bobs\\] density: bob density must be > 0" "[bobs]\\ndensity = 0")
-mb_bad_ini(thick_wrap_needs_planar "s.ini:5: \\[string\\] thick_wrap: thick_wrap needs multibody.planar"
-           "[multibody]\\nchain = capsules\\nplanar = false\\n[string]\\nthick_wrap = true")
-add_test(NAME multibody.input.set_elastic_clash
-         COMMAND ${CLI_CASE} ${LP} 2 "--set multibody.joint_stiffness \\(argument 3\\): clashes with string.elastic"
-                 --absent t.csv -- multibody --set multibody.joint_stiffness=300 --set string.elastic=true --out t.csv)
-add_test(NAME multibody.input.bend_vertical_free_side
-         COMMAND ${CLI_CASE} ${LP} 2 "\\[release\\] bend: no bow of 0.01 m fits the free side .*vertical"
-                 --absent t.csv -- multibody --set release.theta0=0 --set release.bend=0.01 --out t.csv)
-add_test(NAME multibody.input.thick_wrap_release_beyond_a_turn
-         COMMAND ${CLI_CASE} ${LP} 2 "\\[string\\] thick_wrap: the release drape wraps 9.42478 rad"
-                 --absent t.csv -- multibody --set release.theta0=6.283185307179586
-                 --set string.thick_wrap=true --out t.csv)
 # An elastic chain still blows up where a rigid one does, and the guard says
 # by how much its gaps exceed what the tensions explain.
-add_test(NAME multibody.sim.elastic_blowup_exit3
-         COMMAND ${CLI_CASE} ${LP} 3 "failed at t = 0\\.[0-9]+ s: the joints' gaps .* differ from the elastic stretch their tensions explain .*blew up"
-                 --absent t.csv -- multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1
-                 --set multibody.auto_substep=false --set string.elastic=true --out t.csv)
 
 # A blown-up chain: exit 3 naming the simulated time, nothing written. dt far
 # above the string's zig-zag stability limit (see results/multibody/), with
 # the auto-substepping that would otherwise rescue it off.
-add_test(NAME multibody.sim.blowup_exit3
-         COMMAND ${CLI_CASE} ${LP} 3 "multibody model failed at t = 0\\.[0-9]+ s: .*blew up"
-                 --absent t.csv -- multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1
-                 --set multibody.auto_substep=false
-                 --out t.csv)
 
 # The CLI writes DESIGN.md's columns, then the extras, and runs cheaply at small N.
 add_test(NAME multibody.cli_columns

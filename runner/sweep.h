@@ -6,6 +6,7 @@
 #define LP_SWEEP_H
 
 #include "compare.h"
+#include "progress.h"
 #include "run_model.h"
 
 #define LP_SWEEP_MAX_AXES 8
@@ -78,5 +79,43 @@ int lp_sweep_point(const lp_sweep *sw, size_t i, lp_reduced_workspace *ws, char 
 
 /* The scenario of point i (for callers that want to run it themselves). */
 int lp_sweep_scenario(const lp_sweep *sw, size_t i, lp_scenario *sc, lp_error *err);
+
+/* ---------- running a sweep into a file ---------- */
+
+/* The points of shard K/N: point(p) = first + p * stride, p < count. */
+typedef struct lp_shard {
+  size_t first, stride, count;
+} lp_shard;
+
+/* Shard k of n (1 <= k <= n): points k-1, k-1+n, k-1+2n, ... */
+lp_shard lp_sweep_shard(const lp_sweep *sw, size_t k, size_t n);
+
+typedef struct lp_shard_run {
+  int resume;  /* 1: run only the points OUT.partial and OUT.journal (or OUT) lack */
+  int threads; /* OpenMP threads, 0: all cores */
+  const lp_progress *progress; /* may be NULL */
+  /* results */
+  size_t ran;     /* points run now */
+  size_t failed;  /* failed points in the whole shard */
+  double seconds; /* wall time */
+} lp_shard_run;
+
+/* Runs the shard's missing points in parallel, journaling each row to
+ * OUT.journal and streaming them in point order to OUT.partial, which
+ * becomes OUT when the shard is complete (see sweep_shard.c). One at a time
+ * per process. */
+int lp_sweep_run_shard(const lp_sweep *sw, const lp_shard *sh, const char *out, lp_shard_run *run,
+                       lp_error *err);
+
+/* Joins shard files into OUT in point order (lp sweep merge); code 2 naming
+ * the missing points when the shards do not hold them all, and then nothing
+ * is written. added[k] (n entries) gets the points file k contributed. */
+int lp_sweep_merge(const char *const *paths, size_t n, const char *out, size_t *written,
+                   size_t *added, lp_error *err);
+
+/* Runs every point on `threads` threads (0: one per core), holding the rows
+ * in memory: rows[i] gets point i's ncols cells (malloc'd). For a caller
+ * that wants the table, not a file (liblp). */
+int lp_sweep_run_in_memory(const lp_sweep *sw, int threads, char ***rows, lp_error *err);
 
 #endif

@@ -1,4 +1,4 @@
-#include "sweep_file.h"
+#include "sweep_rows.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -182,4 +182,35 @@ int lp_row_write(FILE *fp, char *const *cells, size_t n) {
   if (fputc('\n', fp) == EOF)
     bad = 1;
   return bad;
+}
+
+int lp_sweep_status_failed(const char *status) {
+  return strcmp(status, "failed") == 0 || strcmp(status, "bad-input") == 0;
+}
+
+int lp_sweep_same_header(char **cells, size_t n, char *const *header, size_t ncols) {
+  if (n != ncols)
+    return 0;
+  for (size_t c = 0; c < n; c++)
+    if (strcmp(cells[c], header[c]) != 0)
+      return 0;
+  return 1;
+}
+
+/* A row of a sweep of npoints points: its point index, checked. */
+int lp_sweep_row_point(const lp_row_reader *r, char **cells, size_t n, size_t ncols, size_t npoints,
+                       size_t *point, lp_error *err) {
+  if (n != ncols)
+    return lp_fail(err, LP_BAD_INPUT, "%s:%zu: row has %zu fields, the header has %zu", r->path,
+                   r->row_line, n, ncols);
+  char *end, *end_n;
+  errno = 0;
+  unsigned long long i = strtoull(cells[0], &end, 10);
+  unsigned long long total = strtoull(cells[1], &end_n, 10);
+  if (errno || end == cells[0] || *end || end_n == cells[1] || *end_n || total != npoints ||
+      i >= npoints)
+    return lp_fail(err, LP_BAD_INPUT, "%s:%zu: point %s of %s is not a point of this sweep",
+                   r->path, r->row_line, cells[0], cells[1]);
+  *point = (size_t)i;
+  return LP_OK;
 }

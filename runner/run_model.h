@@ -14,9 +14,4 @@ const char *lp_model_name(lp_model_kind kind);
 int lp_run_model(lp_model_kind kind, lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *traj,
                  lp_run_summary *sum, lp_error *err);
 
-/* Creates a directory and its parents; code 2 with a message on failure. */
-int lp_make_dirs(const char *path, lp_error *err);
-/* dir + "/" + name into buf. */
-const char *lp_path_join(char *buf, size_t n, const char *dir, const char *name);
-
 #endif

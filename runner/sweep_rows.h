@@ -3,8 +3,8 @@
  * libcsv parses them, fed one line at a time: the byte offset after each
  * complete row is known, and a file cut short by a kill can be truncated to
  * its last whole row. */
-#ifndef LP_SWEEP_FILE_H
-#define LP_SWEEP_FILE_H
+#ifndef LP_SWEEP_ROWS_H
+#define LP_SWEEP_ROWS_H
 
 #include <csv.h>
 #include <stdio.h>
@@ -43,5 +43,14 @@ void lp_row_free(char **cells, size_t n);
 /* One row as the sweep writes it: cells through lp_csv_write_cell, commas,
  * a line end. Nonzero on a write error. */
 int lp_row_write(FILE *fp, char *const *cells, size_t n);
+
+/* 1 if a sweep row's status cell says the point failed ("failed", "bad-input"). */
+int lp_sweep_status_failed(const char *status);
+/* 1 if the row is exactly the header. */
+int lp_sweep_same_header(char **cells, size_t n, char *const *header, size_t ncols);
+/* The point index of a row of a sweep of npoints points (its "point" and
+ * "points" cells), checked; code 2 naming the file and line otherwise. */
+int lp_sweep_row_point(const lp_row_reader *r, char **cells, size_t n, size_t ncols, size_t npoints,
+                       size_t *point, lp_error *err);
 
 #endif
