@@ -7,7 +7,7 @@
 #include <string.h>
 #include <strings.h>
 
-static const char *const preset_names[] = {"paper-code", "paper", "corrected", "massive", NULL};
+static const char *const preset_names[] = {"paper-code", "paper", "corrected", "massive", "links", NULL};
 static const char *const method_names[] = {"cvode", "cvode-bdf", "arkode-dp", NULL};
 static const char *const omega_names[] = {"constant", "theta_dot", NULL};
 static const char *const geometry_names[] = {"paper", "drape", NULL};
@@ -74,7 +74,7 @@ static const lp_key_def keys[] = {
      "drag coefficient of the string per unit length on the normal velocity, diameter 2 "
      "string.radius; 1.2: a cylinder in cross-flow at Re 1e2-1e4"},
     {"reduced", "preset", LP_KEY_ENUM, OFF(reduced.preset), preset_names,
-     "paper-code | paper | corrected | massive"},
+     "paper-code | paper | corrected | massive | links"},
     {"reduced", "omega", LP_KEY_DOUBLE, OFF(reduced.omega), NULL,
      "rad/s, constant omega of the script (omega_mode = constant)"},
     {"reduced", "rtol", LP_KEY_DOUBLE, OFF(reduced.rtol), NULL, "relative tolerance"},
@@ -99,6 +99,8 @@ static const lp_key_def keys[] = {
      "hold the heavy bob still (pendulum checks)"},
     {"reduced", "max_steps", LP_KEY_LONG, OFF(reduced.max_steps), NULL,
      "integrator step budget per output interval"},
+    {"reduced", "links", LP_KEY_INT, OFF(reduced.links), NULL,
+     "preset links: K, the free string's rigid links (equal, sharing the free length), 1 to 64"},
     {"multibody", "segments", LP_KEY_INT, OFF(multibody.segments), NULL, "capsules in the string"},
     {"multibody", "chain", LP_KEY_ENUM, OFF(multibody.chain), mb_chain_names,
      "capsules (capsule bodies, ball joints) | beads (their mass at the joints, double-ball "
@@ -234,6 +236,7 @@ static void defaults_common(lp_scenario *sc) {
   rc->sw = (lp_reduced_switches){-1, -1, -1, -1, -1, -1};
   rc->wound_free_length = 1e-3;
   rc->max_steps = 500000;
+  rc->links = 8; /* preset links: docs/reduced_links.md, "The default K" */
   lp_multibody_config *mb = &sc->multibody;
   mb->segments = 250;
   mb->chain = LP_MB_CHAIN_BEADS;
@@ -534,7 +537,7 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
   } while (0)
   /* The massive preset's string carries itself: a bob may be absent (m = 0 is
    * a looping string with no light bob, M = 0 a bare rope). */
-  const int massive = rc->preset == LP_PRESET_MASSIVE;
+  const int massive = rc->preset == LP_PRESET_MASSIVE || rc->preset == LP_PRESET_LINKS;
   RULE(sc->light_mass > 0 || (massive && sc->light_mass == 0), "bobs", "m",
        "light bob mass must be %s 0 kg (got %g)%s", massive ? ">=" : ">", sc->light_mass,
        sc->light_mass == 0 ? "; m = 0, a string with no light bob, needs reduced.preset = massive"
@@ -581,6 +584,15 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
        rc->wound_free_length);
   RULE(rc->max_steps >= 1, "reduced", "max_steps", "max_steps must be >= 1 (got %ld)",
        rc->max_steps);
+  RULE(rc->links >= 1 && rc->links <= 64, "reduced", "links",
+       "links must be an integer from 1 to 64 (got %d)", rc->links);
+  RULE(rc->preset == LP_PRESET_LINKS || !key_given(&c, "reduced", "links"), "reduced", "links",
+       "reduced.links is the links preset's; set reduced.preset = links (the preset is %s)",
+       lp_preset_name(rc->preset));
+  RULE(b->for_multibody || rc->preset != LP_PRESET_LINKS || !sc->thick_wrap, "string",
+       "thick_wrap", "the links preset has no thick wrap (one layer of radius rod.radius)");
+  RULE(b->for_multibody || rc->preset != LP_PRESET_LINKS || !sc->air_drag, "air", "drag",
+       "the links preset has no air drag (the chain has it: lp multibody)");
   /* (the reduced model's rule: the chain has its own geometry) */
   RULE(b->for_multibody || !sc->thick_wrap || rc->sw.wrap_geometry == LP_GEOMETRY_DRAPE, "string",
        "thick_wrap",

@@ -14,7 +14,8 @@ typedef enum {
   LP_PRESET_PAPER_CODE,
   LP_PRESET_PAPER,
   LP_PRESET_CORRECTED,
-  LP_PRESET_MASSIVE /* corrected with the string's own mass carried through */
+  LP_PRESET_MASSIVE, /* corrected with the string's own mass carried through */
+  LP_PRESET_LINKS    /* massive with the free string a chain of reduced.links rigid links */
 } lp_preset;
 
 typedef enum { LP_METHOD_CVODE, LP_METHOD_CVODE_BDF, LP_METHOD_ARKODE_DP } lp_method;
@@ -43,6 +44,7 @@ typedef struct lp_reduced_config {
   double wound_free_length; /* m: free length at which the light bob counts as wound on */
   int heavy_fixed;          /* 1: the heavy bob is held (pendulum checks) */
   long max_steps;           /* integrator step budget per output interval */
+  int links;                /* preset links: K, the rigid links of the free string */
 } lp_reduced_config;
 
 typedef enum { LP_MB_QUICKSTEP, LP_MB_STEP } lp_mb_solver;

@@ -1,7 +1,9 @@
-add_library(lp_reduced STATIC reduced_physics.c integrator.c nvector_small.c integrator_cvode.c
+add_library(lp_reduced STATIC reduced_params.c integrator.c nvector_small.c integrator_cvode.c
                               integrator_arkode_dp.c reduced_model.c)
 target_include_directories(lp_reduced PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lp_reduced PUBLIC lp_core SUNDIALS::cvodes SUNDIALS::arkode
                       SUNDIALS::nvecserial m)
-# The physics variants behind reduced_variant.h (preset massive: reduced_massive.c).
-target_sources(lp_reduced PRIVATE reduced_variant.c reduced_massive.c)
+# The physics variants behind reduced_variant.h, one file each: the report's
+# eq. 21 (presets paper-code, paper, corrected), massive, links.
+target_sources(lp_reduced PRIVATE reduced_variant.c reduced_eq21.c reduced_massive.c
+                                  reduced_links.c)

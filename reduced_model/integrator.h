@@ -96,7 +96,7 @@ void lp_integrator_destroy(lp_integrator *ig);
  * sec. II.4) that SciPy's solve_ivp and MATLAB's ode45 use, with the RMS norm
  * scaled by atol + rtol |y0|. f0 = rhs(t0, y0); one more rhs evaluation.
  * Returns rhs's status (non-zero: no estimate, *h untouched). */
-enum { LP_RK_INITIAL_STEP_MAXN = 16 }; /* the largest n it takes */
+enum { LP_RK_INITIAL_STEP_MAXN = 130 }; /* the largest n it takes (preset links at 64 links) */
 int lp_rk_initial_step(lp_ode_rhs rhs, void *user, int n, double t0, const double *y0,
                        const double *f0, double rtol, double atol, int order, double *h);
 

@@ -190,7 +190,7 @@ static double heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode, const 
     double den = H + e * ls->A + inertia;
     a = (e * tr_static - loads) / den;
     /* tr = tr_static - A a with a substituted: no cancellation to an exact 0
-     * (see reduced_physics.c). */
+     * (see reduced_eq21.c). */
     tr = (tr_static * (H + inertia) + ls->A * loads) / den;
   }
   if (tension_light)
@@ -291,6 +291,14 @@ double lp_massive_energy(const lp_reduced_params *p, lp_heavy_mode mode, const d
 }
 
 const lp_reduced_variant lp_variant_massive = {
-    "massive",    lp_massive_params_from, lp_massive_rhs, lp_massive_heavy_accel,
-    hold_margins, mode_from_rest,
+    "massive",
+    lp_massive_params_from,
+    lp_reduced_state_size4,
+    lp_reduced_release_state4,
+    lp_massive_rhs,
+    lp_massive_heavy_accel,
+    hold_margins,
+    mode_from_rest,
+    lp_reduced_light_bob4,
+    1,
 };

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "reduced_model.h"
 #include "reduced_variant.h"
 #include "thick_wrap.h"
@@ -155,16 +156,16 @@ static void compute_row(const run_context *c, const lp_reduced_params *p, double
   double tl, th;
   double a = c->v->heavy_accel(p, mode, s, &tl, &th);
   double l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
-  double x, y;
-  lp_light_position(p, s[LP_THETA], l, &x, &y);
+  double x, y, theta, theta_dot;
+  c->v->light_bob(p, s, l, &x, &y, &theta, &theta_dot);
   double row[NCOLS] = {
       t,
       s[LP_Y] - p->y0,
       mode == LP_HEAVY_STUCK ? 0.0 : s[LP_Y_DOT],
       x,
       y,
-      s[LP_THETA],
-      s[LP_THETA_DOT],
+      theta,
+      theta_dot,
       l,
       lp_wrap_angle(s[LP_THETA]),
       th,
@@ -336,98 +337,328 @@ int lp_reduced_run(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *tra
   return lp_reduced_run_sens(ws, sc, traj, NULL, sum, err);
 }
 
-int lp_reduced_run_sens(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *traj,
-                        lp_reduced_sens *sens, lp_run_summary *sum, lp_error *err) {
-  double wall0 = now_seconds();
+/* One run's mutable state, shared by the pieces of lp_reduced_run_sens: set-up,
+ * the advance to the next output time or root, the events, the summary. */
+typedef struct run {
+  lp_reduced_workspace *ws;
+  const lp_scenario *sc;
+  lp_traj *traj;
+  lp_reduced_sens *sens;
+  lp_run_summary *sum;
+  lp_error *err;
   run_context c;
-  memset(&c, 0, sizeof c);
-  c.v = lp_reduced_variant_of(sc->reduced.preset);
-  c.v->params_from(sc, &c.p);
-  c.wound_length = sc->reduced.wound_free_length;
-  c.sc = sc;
-  if (c.p.thick_wrap)
-    c.p.layer = lp_wrap_layer(lp_wrap_angle(sc->theta0));
-  const lp_reduced_params *p = &c.p;
-  /* Sensitivities come from CVODES: CVODE Adams unless BDF was asked for. */
-  lp_method method = sc->reduced.method;
   sens_state ss;
-  memset(&ss, 0, sizeof ss);
-  if (sens) {
-    if (method != LP_METHOD_CVODE_BDF)
-      method = LP_METHOD_CVODE;
-    c.sens = sens;
-    memcpy(c.sens_p, sens->p, sizeof c.sens_p);
-    ss.r = sens;
-    ss.is = (lp_integrator_sens){sens->ns, c.sens_p, sens->pbar, ss.s};
+  tracker tk;
+  lp_method method;
+  lp_integrator_problem prob;
+  int n; /* the variant's state size */
+  double t, s[LP_REDUCED_MAXSTATE];
+  long steps_total, rhs_total;
+  int finished;
+} run;
+
+/* What the loop does after an advance or an event. */
+enum { STEP_ON, STEP_RESTARTED, STEP_END, STEP_FAILED };
+
+static void add_stats(run *r) {
+  long st, nf;
+  r->ws->ig.ops->stats(&r->ws->ig, &st, &nf);
+  r->steps_total += st;
+  r->rhs_total += nf;
+}
+
+/* The workspace's integrator holds vectors of the variant's state size. */
+static int fit_workspace(lp_reduced_workspace *ws, int n, lp_error *err) {
+  if (ws->ig.y && N_VGetLength(ws->ig.y) == n)
+    return LP_OK;
+  lp_integrator_destroy(&ws->ig);
+  return lp_integrator_create(&ws->ig, n, err);
+}
+
+/* The context, the sensitivities' set-up, the summary's head and the release
+ * state with the heavy bob's first mode. */
+static int run_setup(run *r) {
+  const lp_scenario *sc = r->sc;
+  run_context *c = &r->c;
+  c->v = lp_reduced_variant_of(sc->reduced.preset);
+  c->v->params_from(sc, &c->p);
+  c->wound_length = sc->reduced.wound_free_length;
+  c->sc = sc;
+  if (c->p.thick_wrap)
+    c->p.layer = lp_wrap_layer(lp_wrap_angle(sc->theta0));
+  const lp_reduced_params *p = &c->p;
+  r->n = c->v->state_size(p);
+  /* Sensitivities come from CVODES: CVODE Adams unless BDF was asked for. */
+  r->method = sc->reduced.method;
+  lp_reduced_sens *sens = r->sens;
+  if (sens && c->v->has_sensitivities) {
+    if (r->method != LP_METHOD_CVODE_BDF)
+      r->method = LP_METHOD_CVODE;
+    c->sens = sens;
+    memcpy(c->sens_p, sens->p, sizeof c->sens_p);
+    r->ss.r = sens;
+    r->ss.is = (lp_integrator_sens){sens->ns, c->sens_p, sens->pbar, r->ss.s};
     lp_reduced_sens_free(sens);
     for (int i = 0; i < LP_SENS_MAX; i++)
       sens->d_arrest_drop[i] = sens->d_arrest_time[i] = sens->d_final_drop[i] = NAN;
-    sens_release(&c, &ss);
+    sens_release(c, &r->ss);
   }
 
+  lp_run_summary *sum = r->sum;
   lp_summary_init(sum, "reduced");
   snprintf(sum->variant, sizeof sum->variant, "%s, %s%s", lp_preset_name(sc->reduced.preset),
-           lp_method_name(method), sens ? " with forward sensitivities" : "");
+           lp_method_name(r->method), sens ? " with forward sensitivities" : "");
   sum->t_end = sc->t_end;
 
-  double s[LP_REDUCED_NSTATE] = {sc->theta0, sc->theta_dot0, sc->y0, sc->y_dot0};
+  c->v->release_state(sc, p, r->s);
   if (p->heavy_fixed)
-    c.mode = LP_HEAVY_STUCK;
+    c->mode = LP_HEAVY_STUCK;
   else if (sc->y_dot0 < 0)
-    c.mode = LP_HEAVY_SLIP_DOWN;
+    c->mode = LP_HEAVY_SLIP_DOWN;
   else if (sc->y_dot0 > 0)
-    c.mode = p->sw.friction_direction == LP_FRICTION_SLIP ? LP_HEAVY_SLIP_UP : LP_HEAVY_SLIP_DOWN;
+    c->mode = p->sw.friction_direction == LP_FRICTION_SLIP ? LP_HEAVY_SLIP_UP : LP_HEAVY_SLIP_DOWN;
   else
-    c.mode = c.v->mode_from_rest(p, s);
+    c->mode = c->v->mode_from_rest(p, r->s);
+  r->tk = (tracker){sum, sc->y0, INFINITY, 0, 0, 0, NAN};
 
-  tracker tk = {sum, sc->y0, INFINITY, 0, 0, 0, NAN};
-  long steps_total = 0, rhs_total = 0;
-  double t = 0;
-  int finished = 0;
-  int fail = LP_OK;
-
-  if (!p->sw.mu_divided_out && p->mu == 0) {
-    fail = lp_fail(err, LP_SIM_FAILED,
+  if (sens && !c->v->has_sensitivities)
+    return lp_fail(r->err, LP_BAD_INPUT,
+                   "forward sensitivities: the %s preset has none (its state is not the "
+                   "four-number state their jump conditions are written for); use "
+                   "--jacobian differences, or the corrected or massive preset",
+                   lp_preset_name(sc->reduced.preset));
+  if (!p->sw.mu_divided_out && p->mu == 0)
+    return lp_fail(r->err, LP_SIM_FAILED,
                    "reduced model failed at t = 0 s: eq. 21 as printed is 0/0 at mu = 0 "
                    "(set reduced.mu_divided_out = true)");
-    goto done;
-  }
-  double l0 = lp_free_length(p, s[LP_THETA], s[LP_Y]);
-  if (l0 <= c.wound_length) {
-    fail = lp_fail(err, LP_SIM_FAILED,
+  double l0 = lp_free_length(p, r->s[LP_THETA], r->s[LP_Y]);
+  if (l0 <= c->wound_length)
+    return lp_fail(r->err, LP_SIM_FAILED,
                    "reduced model failed at t = 0 s: the free length at release, %.6g m, is "
                    "already below the wound threshold %.6g m",
-                   l0, c.wound_length);
-    goto done;
-  }
+                   l0, c->wound_length);
+  return LP_OK;
+}
 
-  lp_integrator_problem prob = {LP_REDUCED_NSTATE,
-                                rhs,
-                                roots,
-                                NROOTS,
-                                root_directions,
-                                &c,
-                                sc->reduced.rtol,
-                                sc->reduced.atol,
-                                sc->reduced.max_steps,
-                                sc->t_end,
-                                sens ? &ss.is : NULL};
-  if (lp_integrator_start(&ws->ig, method, &prob, 0.0, s, err) != LP_OK) {
-    fail = err->code;
-    goto done;
-  }
-  c.rhs_failed = 0; /* a starting-step probe is not the run failing */
-  track_sample(&tk, &c, 0.0, s);
-  if (traj && (fail = record_row(traj, &c, 0.0, s, err)) != LP_OK)
-    goto done;
-  if (sens && traj && (fail = sens_row(&c, &ss, 0.0, s, err)) != LP_OK)
-    goto done;
+/* The integrator at release, and the first sample and rows. */
+static int run_start(run *r) {
+  const lp_scenario *sc = r->sc;
+  int fail = fit_workspace(r->ws, r->n, r->err);
+  if (fail != LP_OK)
+    return fail;
+  r->prob = (lp_integrator_problem){r->n,
+                                    rhs,
+                                    roots,
+                                    NROOTS,
+                                    root_directions,
+                                    &r->c,
+                                    sc->reduced.rtol,
+                                    sc->reduced.atol,
+                                    sc->reduced.max_steps,
+                                    sc->t_end,
+                                    r->c.sens ? &r->ss.is : NULL};
+  if (lp_integrator_start(&r->ws->ig, r->method, &r->prob, 0.0, r->s, r->err) != LP_OK)
+    return r->err->code;
+  r->c.rhs_failed = 0; /* a starting-step probe is not the run failing */
+  track_sample(&r->tk, &r->c, 0.0, r->s);
+  if (r->traj && (fail = record_row(r->traj, &r->c, 0.0, r->s, r->err)) != LP_OK)
+    return fail;
+  if (r->c.sens && r->traj && (fail = sens_row(&r->c, &r->ss, 0.0, r->s, r->err)) != LP_OK)
+    return fail;
+  return LP_OK;
+}
 
+static int state_finite(const double *y, int n) {
+  for (int i = 0; i < n; i++)
+    if (!isfinite(y[i]))
+      return 0;
+  return 1;
+}
+
+/* Integrates to tout or the next root. An explicit pair cannot take back a
+ * stage that overshoots into the non-finite region (l < 0 as the string winds
+ * fully): ARKODE's ERK has no recovery from a failed rhs. The run then goes on
+ * from its last accepted state with CVODE, which has (STEP_RESTARTED). */
+static int run_advance(run *r, double tout, int *status, int *found) {
+  lp_integrator *ig = &r->ws->ig;
+  lp_error *err = r->err;
+  double *y = lp_integrator_state(ig);
+  if (!(tout - r->t > 1e-12 * fmax(1.0, fabs(r->t)))) {
+    r->t = tout;
+    return STEP_ON;
+  }
+  int adv = ig->ops->advance(ig, tout, &r->t, status, found, err);
+  if (adv == LP_OK && r->c.sens)
+    adv = ig->ops->get_sens(ig, r->ss.s, err);
+  if (adv == LP_OK) {
+    r->c.rhs_failed = 0; /* a recovered trial step is no failure */
+    return STEP_ON;
+  }
+  if (r->c.rhs_failed && r->method == LP_METHOD_ARKODE_DP && !r->c.sens && isfinite(r->t) &&
+      state_finite(y, r->n)) {
+    add_stats(r);
+    lp_error_clear(err);
+    r->c.rhs_failed = 0;
+    r->method = LP_METHOD_CVODE;
+    lp_summary_add(r->sum, "cvode_from", r->t, "s");
+    for (int i = 0; i < r->n; i++)
+      r->s[i] = y[i];
+    if (lp_integrator_start(ig, r->method, &r->prob, r->t, r->s, err) != LP_OK)
+      return STEP_FAILED;
+    return STEP_RESTARTED;
+  }
+  if (r->c.rhs_failed) {
+    err->code = LP_OK;
+    double l = lp_free_length(&r->c.p, y[LP_THETA], y[LP_Y]);
+    lp_fail(err, LP_SIM_FAILED,
+            "reduced model failed at t = %.9g s: non-finite derivative (theta = %.6g rad, "
+            "free length = %.6g m)",
+            r->c.fail_t, y[LP_THETA], l);
+  }
+  return STEP_FAILED;
+}
+
+/* The root functions that end the run: the light bob wound on (a stop, or in
+ * the printed geometry a failure) and the wrap reaching zero (a failure). */
+static int run_end_events(run *r, const int *found) {
+  const lp_reduced_params *p = &r->c.p;
+  lp_run_summary *sum = r->sum;
+  lp_reduced_sens *sens = r->ss.r; /* NULL without sensitivities */
+  double t = r->t, *s = r->s;
+  if (found[ROOT_WOUND]) {
+    sum->wound = 1;
+    sum->wound_time = t;
+    if (p->sw.wrap_geometry == LP_GEOMETRY_PAPER) {
+      lp_fail(r->err, LP_SIM_FAILED,
+              "reduced model failed at t = %.9g s: the light bob is fully wound (free "
+              "length %.3g m); eqs. 6 and 21 are singular at l = 0",
+              t, lp_free_length(p, s[LP_THETA], s[LP_Y]));
+      return STEP_FAILED;
+    }
+    snprintf(sum->status, sizeof sum->status, "wound");
+    snprintf(sum->status_detail, sizeof sum->status_detail,
+             "the light bob reached the rod (free length %.3g m) at t = %.6f s", r->c.wound_length,
+             t);
+    r->finished = 1;
+    if (sens) { /* the run's end moves with the parameters */
+      double f[NS], tau[LP_SENS_MAX];
+      r->c.v->rhs(p, r->c.mode, s, f);
+      sens_event_time(&r->c, &r->ss, ROOT_WOUND, s, f, tau);
+      for (int i = 0; i < sens->ns; i++)
+        sens->d_final_drop[i] = -(r->ss.s[i * NS + LP_Y] + f[LP_Y] * tau[i] - r->ss.dy0[i]);
+    }
+  }
+  if (found[ROOT_WRAP_ZERO] && !r->finished) {
+    lp_fail(r->err, LP_SIM_FAILED,
+            "reduced model failed at t = %.9g s: the wrap angle reached 0, the string "
+            "left the rod (the reduced model has no free-string phase)",
+            t);
+    return STEP_FAILED;
+  }
+  return r->finished ? STEP_END : STEP_ON;
+}
+
+/* The heavy bob stopping: the first stop is the arrest; the mode from rest
+ * decides whether the equations change. */
+static int heavy_stop(run *r, const int *found, const double *tau) {
+  const lp_scenario *sc = r->sc;
+  lp_run_summary *sum = r->sum;
+  lp_reduced_sens *sens = r->ss.r; /* NULL without sensitivities */
+  run_context *c = &r->c;
+  if (found[ROOT_HEAVY_STOP] > 0 && !r->tk.stopped_once) {
+    r->tk.stopped_once = 1;
+    sum->arrested = 1;
+    sum->arrest_time = r->t;
+    sum->arrest_drop = -(r->s[LP_Y] - sc->y0);
+    if (sens) /* the bob is at rest: no term from the moving arrest time */
+      for (int i = 0; i < sens->ns; i++) {
+        sens->d_arrest_time[i] = tau[i];
+        sens->d_arrest_drop[i] = -(r->ss.s[i * NS + LP_Y] - r->ss.dy0[i]);
+      }
+  }
+  r->s[LP_Y_DOT] = 0.0;
+  if (sum->arrested && sc->stop_at_arrest) {
+    c->mode = c->v->mode_from_rest(&c->p, r->s);
+    return STEP_END;
+  }
+  lp_heavy_mode next = c->v->mode_from_rest(&c->p, r->s);
+  if (next == c->mode)
+    return STEP_ON; /* the printed model: same equations, the bob turns round */
+  c->mode = next;
+  r->tk.mode_switches++;
+  return STEP_RESTARTED;
+}
+
+/* A root that changes the equations (the heavy bob stopping, sticking or
+ * breaking free, a layer edge): the new mode, the sensitivities' jump, and the
+ * integrator restarted at this point. Extremes change nothing. */
+static int run_switch_events(run *r, const int *found) {
+  run_context *c = &r->c;
+  const lp_reduced_params *p = &c->p;
+  double *s = r->s;
+  /* Sensitivities across the event: its time's derivative from the root
+   * that fired, then the jump where the equations change. */
+  double f_before[NS], tau[LP_SENS_MAX];
+  lp_heavy_mode before = c->mode;
+  int event_root = -1;
+  if (found[ROOT_HEAVY_STOP] && c->mode != LP_HEAVY_STUCK)
+    event_root = ROOT_HEAVY_STOP;
+  else if (c->mode == LP_HEAVY_STUCK && (found[ROOT_SLIP_DOWN] || found[ROOT_SLIP_UP]))
+    event_root = found[ROOT_SLIP_DOWN] ? ROOT_SLIP_DOWN : ROOT_SLIP_UP;
+  else if (found[ROOT_LAYER])
+    event_root = ROOT_LAYER;
+  if (c->sens && event_root >= 0) {
+    c->v->rhs(p, before, s, f_before);
+    sens_event_time(c, &r->ss, event_root, s, f_before, tau);
+  }
+  if (event_root == ROOT_HEAVY_STOP) {
+    int step = heavy_stop(r, found, tau);
+    if (step != STEP_RESTARTED)
+      return step;
+  } else if (event_root == ROOT_LAYER) {
+    /* the free side leaves another layer: the equations change, the state does not */
+    c->p.layer += s[LP_THETA_DOT] >= 0 ? 1 : -1;
+    if (c->p.layer < 0)
+      c->p.layer = 0;
+  } else if (event_root >= 0) {
+    c->mode = found[ROOT_SLIP_DOWN]                          ? LP_HEAVY_SLIP_DOWN
+              : p->sw.friction_direction == LP_FRICTION_SLIP ? LP_HEAVY_SLIP_UP
+                                                             : LP_HEAVY_SLIP_DOWN;
+    s[LP_Y_DOT] = 0.0;
+    r->tk.mode_switches++;
+  } else {
+    return STEP_ON; /* an extremum: nothing changes in the equations */
+  }
+  if (c->sens) {
+    double f_after[NS];
+    c->v->rhs(p, c->mode, s, f_after);
+    sens_jump(&r->ss, tau, f_before, f_after, event_root != ROOT_LAYER);
+  }
+  /* The right-hand side changed: restart the integrator at this point. */
+  add_stats(r);
+  if (lp_integrator_start(&r->ws->ig, r->method, &r->prob, r->t, s, r->err) != LP_OK)
+    return STEP_FAILED;
+  c->rhs_failed = 0;
+  return STEP_RESTARTED;
+}
+
+static int run_root(run *r, const int *found) {
+  track_sample(&r->tk, &r->c, r->t, r->s);
+  if (found[ROOT_SLACK] && isnan(r->tk.slack_time))
+    r->tk.slack_time = r->t;
+  int step = run_end_events(r, found);
+  return step != STEP_ON ? step : run_switch_events(r, found);
+}
+
+/* Output times and events until t_end, the arrest (stop_at_arrest) or the
+ * wound stop. LP_OK or the failure's code. */
+static int run_loop(run *r) {
+  const lp_scenario *sc = r->sc;
   long k_out = 1;
   long n_out = (long)floor(sc->t_end / sc->output_dt * (1 + 1e-12));
-  while (!finished) {
+  while (!r->finished) {
     double tout;
-    if (!traj)
+    if (!r->traj)
       tout = sc->t_end;
     else if (k_out <= n_out)
       tout = fmin((double)k_out * sc->output_dt, sc->t_end);
@@ -435,204 +666,92 @@ int lp_reduced_run_sens(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj
       tout = sc->t_end;
     int status = LP_ADVANCE_REACHED;
     int found[NROOTS] = {0};
-    double *y = lp_integrator_state(&ws->ig);
-    if (tout - t > 1e-12 * fmax(1.0, fabs(t))) {
-      int adv = ws->ig.ops->advance(&ws->ig, tout, &t, &status, found, err);
-      if (adv == LP_OK && sens)
-        adv = ws->ig.ops->get_sens(&ws->ig, ss.s, err);
-      if (adv == LP_OK)
-        c.rhs_failed = 0; /* a recovered trial step is no failure */
-      /* An explicit pair cannot take back a stage that overshoots into the
-       * non-finite region (l < 0 as the string winds fully): ARKODE's ERK
-       * has no recovery from a failed rhs. The run then goes on from its
-       * last accepted state with CVODE, which has. */
-      if (adv != LP_OK && c.rhs_failed && method == LP_METHOD_ARKODE_DP && !sens && isfinite(t) &&
-          isfinite(y[LP_THETA]) && isfinite(y[LP_THETA_DOT]) && isfinite(y[LP_Y]) &&
-          isfinite(y[LP_Y_DOT])) {
-        long st, nf;
-        ws->ig.ops->stats(&ws->ig, &st, &nf);
-        steps_total += st;
-        rhs_total += nf;
-        lp_error_clear(err);
-        c.rhs_failed = 0;
-        method = LP_METHOD_CVODE;
-        lp_summary_add(sum, "cvode_from", t, "s");
-        for (int i = 0; i < LP_REDUCED_NSTATE; i++)
-          s[i] = y[i];
-        if (lp_integrator_start(&ws->ig, method, &prob, t, s, err) != LP_OK) {
-          fail = err->code;
-          goto done;
-        }
-        continue;
-      }
-      if (adv != LP_OK) {
-        if (c.rhs_failed) {
-          err->code = LP_OK;
-          double l = lp_free_length(p, y[LP_THETA], y[LP_Y]);
-          lp_fail(err, LP_SIM_FAILED,
-                  "reduced model failed at t = %.9g s: non-finite derivative (theta = %.6g rad, "
-                  "free length = %.6g m)",
-                  c.fail_t, y[LP_THETA], l);
-        }
-        fail = err->code;
-        goto done;
-      }
-    } else {
-      t = tout;
-    }
-    for (int i = 0; i < LP_REDUCED_NSTATE; i++)
-      s[i] = y[i];
-
+    int step = run_advance(r, tout, &status, found);
+    if (step == STEP_FAILED)
+      return r->err->code;
+    if (step == STEP_RESTARTED)
+      continue;
+    const double *y = lp_integrator_state(&r->ws->ig);
+    for (int i = 0; i < r->n; i++)
+      r->s[i] = y[i];
     if (status == LP_ADVANCE_ROOT) {
-      track_sample(&tk, &c, t, s);
-      if (found[ROOT_SLACK] && isnan(tk.slack_time))
-        tk.slack_time = t;
-      if (found[ROOT_WOUND]) {
-        sum->wound = 1;
-        sum->wound_time = t;
-        if (p->sw.wrap_geometry == LP_GEOMETRY_PAPER) {
-          fail = lp_fail(err, LP_SIM_FAILED,
-                         "reduced model failed at t = %.9g s: the light bob is fully wound (free "
-                         "length %.3g m); eqs. 6 and 21 are singular at l = 0",
-                         t, lp_free_length(p, s[LP_THETA], s[LP_Y]));
-          goto done;
-        }
-        snprintf(sum->status, sizeof sum->status, "wound");
-        snprintf(sum->status_detail, sizeof sum->status_detail,
-                 "the light bob reached the rod (free length %.3g m) at t = %.6f s", c.wound_length,
-                 t);
-        finished = 1;
-        if (sens) { /* the run's end moves with the parameters */
-          double f[NS], tau[LP_SENS_MAX];
-          c.v->rhs(p, c.mode, s, f);
-          sens_event_time(&c, &ss, ROOT_WOUND, s, f, tau);
-          for (int i = 0; i < sens->ns; i++)
-            sens->d_final_drop[i] = -(ss.s[i * NS + LP_Y] + f[LP_Y] * tau[i] - ss.dy0[i]);
-        }
-      }
-      if (found[ROOT_WRAP_ZERO] && !finished) {
-        fail = lp_fail(err, LP_SIM_FAILED,
-                       "reduced model failed at t = %.9g s: the wrap angle reached 0, the string "
-                       "left the rod (the reduced model has no free-string phase)",
-                       t);
-        goto done;
-      }
-      if (finished)
+      step = run_root(r, found);
+      if (step == STEP_FAILED)
+        return r->err->code;
+      if (step == STEP_END)
         break;
-      /* Sensitivities across the event: its time's derivative from the root
-       * that fired, then the jump where the equations change. */
-      double f_before[NS], tau[LP_SENS_MAX];
-      lp_heavy_mode before = c.mode;
-      int event_root = -1;
-      if (found[ROOT_HEAVY_STOP] && c.mode != LP_HEAVY_STUCK)
-        event_root = ROOT_HEAVY_STOP;
-      else if (c.mode == LP_HEAVY_STUCK && (found[ROOT_SLIP_DOWN] || found[ROOT_SLIP_UP]))
-        event_root = found[ROOT_SLIP_DOWN] ? ROOT_SLIP_DOWN : ROOT_SLIP_UP;
-      else if (found[ROOT_LAYER])
-        event_root = ROOT_LAYER;
-      if (sens && event_root >= 0) {
-        c.v->rhs(p, before, s, f_before);
-        sens_event_time(&c, &ss, event_root, s, f_before, tau);
-      }
-      if (event_root == ROOT_HEAVY_STOP) {
-        if (found[ROOT_HEAVY_STOP] > 0 && !tk.stopped_once) {
-          tk.stopped_once = 1;
-          sum->arrested = 1;
-          sum->arrest_time = t;
-          sum->arrest_drop = -(s[LP_Y] - sc->y0);
-          if (sens) /* the bob is at rest: no term from the moving arrest time */
-            for (int i = 0; i < sens->ns; i++) {
-              sens->d_arrest_time[i] = tau[i];
-              sens->d_arrest_drop[i] = -(ss.s[i * NS + LP_Y] - ss.dy0[i]);
-            }
-        }
-        s[LP_Y_DOT] = 0.0;
-        if (sum->arrested && sc->stop_at_arrest) {
-          c.mode = c.v->mode_from_rest(p, s);
-          break;
-        }
-        lp_heavy_mode next = c.v->mode_from_rest(p, s);
-        if (next == c.mode)
-          continue; /* the printed model: same equations, the bob turns round */
-        c.mode = next;
-        tk.mode_switches++;
-      } else if (event_root == ROOT_LAYER) {
-        /* the free side leaves another layer: the equations change, the state does not */
-        c.p.layer += s[LP_THETA_DOT] >= 0 ? 1 : -1;
-        if (c.p.layer < 0)
-          c.p.layer = 0;
-      } else if (event_root >= 0) {
-        c.mode = found[ROOT_SLIP_DOWN]                          ? LP_HEAVY_SLIP_DOWN
-                 : p->sw.friction_direction == LP_FRICTION_SLIP ? LP_HEAVY_SLIP_UP
-                                                                : LP_HEAVY_SLIP_DOWN;
-        s[LP_Y_DOT] = 0.0;
-        tk.mode_switches++;
-      } else {
-        continue; /* an extremum: nothing changes in the equations */
-      }
-      if (sens) {
-        double f_after[NS];
-        c.v->rhs(p, c.mode, s, f_after);
-        sens_jump(&ss, tau, f_before, f_after, event_root != ROOT_LAYER);
-      }
-      /* The right-hand side changed: restart the integrator at this point. */
-      long st, nf;
-      ws->ig.ops->stats(&ws->ig, &st, &nf);
-      steps_total += st;
-      rhs_total += nf;
-      if (lp_integrator_start(&ws->ig, method, &prob, t, s, err) != LP_OK) {
-        fail = err->code;
-        goto done;
-      }
-      c.rhs_failed = 0;
       continue;
     }
     /* Reached tout. */
-    track_sample(&tk, &c, t, s);
-    if (traj && (fail = record_row(traj, &c, t, s, err)) != LP_OK)
-      goto done;
-    if (sens && traj && (fail = sens_row(&c, &ss, t, s, err)) != LP_OK)
-      goto done;
+    int fail;
+    track_sample(&r->tk, &r->c, r->t, r->s);
+    if (r->traj && (fail = record_row(r->traj, &r->c, r->t, r->s, r->err)) != LP_OK)
+      return fail;
+    if (r->c.sens && r->traj && (fail = sens_row(&r->c, &r->ss, r->t, r->s, r->err)) != LP_OK)
+      return fail;
     k_out++;
-    if (t >= sc->t_end * (1 - 1e-15))
-      finished = 1;
+    if (r->t >= sc->t_end * (1 - 1e-15))
+      r->finished = 1;
   }
-  if (sens && !sum->wound)
+  lp_reduced_sens *sens = r->ss.r; /* NULL without sensitivities */
+  if (sens && !r->sum->wound)
     for (int i = 0; i < sens->ns; i++)
-      sens->d_final_drop[i] = -(ss.s[i * NS + LP_Y] - ss.dy0[i]);
+      sens->d_final_drop[i] = -(r->ss.s[i * NS + LP_Y] - r->ss.dy0[i]);
+  return LP_OK;
+}
 
-done:
-  if (ws->ig.mem) {
-    long st = 0, nf = 0;
-    ws->ig.ops->stats(&ws->ig, &st, &nf);
-    steps_total += st;
-    rhs_total += nf;
-  }
-  sum->steps = steps_total;
-  sum->rhs_evals = rhs_total;
-  sum->t_stop = t;
-  sum->final_drop = -(s[LP_Y] - sc->y0);
+/* The summary's figures and status at the end (or failure) of the run. */
+static void run_summary(run *r, int fail, double wall0) {
+  const lp_scenario *sc = r->sc;
+  const lp_reduced_params *p = &r->c.p;
+  lp_run_summary *sum = r->sum;
+  const tracker *tk = &r->tk;
+  if (r->ws->ig.mem)
+    add_stats(r);
+  sum->steps = r->steps_total;
+  sum->rhs_evals = r->rhs_total;
+  sum->t_stop = r->t;
+  sum->final_drop = -(r->s[LP_Y] - sc->y0);
   if (!isfinite(sum->max_wrap))
     sum->max_wrap = lp_wrap_angle(sc->theta0);
   if (!isfinite(sum->min_free_length))
     sum->min_free_length = lp_free_length(p, sc->theta0, sc->y0);
   lp_summary_add(sum, "min_tension_light",
-                 isfinite(tk.min_tension_light) ? tk.min_tension_light : 0, "N");
-  lp_summary_add(sum, "stuck_at_end", c.mode == LP_HEAVY_STUCK ? 1 : 0, "");
-  lp_summary_add(sum, "mode_switches", tk.mode_switches, "");
-  if (tk.stopped_once)
-    lp_summary_add(sum, "rise_after_arrest", tk.rise_after_arrest, "m");
-  if (!isnan(tk.slack_time))
-    lp_summary_add(sum, "slack_from", tk.slack_time, "s"); /* T_light < 0: not taut */
+                 isfinite(tk->min_tension_light) ? tk->min_tension_light : 0, "N");
+  lp_summary_add(sum, "stuck_at_end", r->c.mode == LP_HEAVY_STUCK ? 1 : 0, "");
+  lp_summary_add(sum, "mode_switches", tk->mode_switches, "");
+  if (tk->stopped_once)
+    lp_summary_add(sum, "rise_after_arrest", tk->rise_after_arrest, "m");
+  if (!isnan(tk->slack_time))
+    lp_summary_add(sum, "slack_from", tk->slack_time, "s"); /* T_light < 0: not taut */
   if (fail != LP_OK) {
     snprintf(sum->status, sizeof sum->status, "failed");
-    snprintf(sum->status_detail, sizeof sum->status_detail, "%s", err->msg);
-    sum->exit_code = LP_SIM_FAILED;
-  } else if (!sum->wound && c.mode == LP_HEAVY_STUCK && sum->arrested && !p->heavy_fixed) {
+    snprintf(sum->status_detail, sizeof sum->status_detail, "%s", r->err->msg);
+    sum->exit_code = r->err->code == LP_BAD_INPUT ? LP_BAD_INPUT : LP_SIM_FAILED;
+  } else if (!sum->wound && r->c.mode == LP_HEAVY_STUCK && sum->arrested && !p->heavy_fixed) {
     snprintf(sum->status, sizeof sum->status, "arrested");
     snprintf(sum->status_detail, sizeof sum->status_detail, "heavy bob %s at t_end",
-             mode_name(c.mode));
+             mode_name(r->c.mode));
   }
   sum->wall_seconds = now_seconds() - wall0;
+}
+
+int lp_reduced_run_sens(lp_reduced_workspace *ws, const lp_scenario *sc, lp_traj *traj,
+                        lp_reduced_sens *sens, lp_run_summary *sum, lp_error *err) {
+  double wall0 = now_seconds();
+  run r;
+  memset(&r, 0, sizeof r);
+  r.ws = ws;
+  r.sc = sc;
+  r.traj = traj;
+  r.sens = sens;
+  r.sum = sum;
+  r.err = err;
+  int fail = run_setup(&r);
+  if (fail == LP_OK)
+    fail = run_start(&r);
+  if (fail == LP_OK)
+    fail = run_loop(&r);
+  run_summary(&r, fail, wall0);
   return fail;
 }

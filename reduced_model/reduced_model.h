@@ -5,7 +5,7 @@
 #define LP_REDUCED_MODEL_H
 
 #include "integrator.h"
-#include "reduced_physics.h"
+#include "reduced_params.h"
 #include "summary.h"
 #include "traj.h"
 
@@ -24,7 +24,7 @@ extern const char *const lp_reduced_extra_columns[LP_REDUCED_NEXTRA];
 /* The mutable state of a run (the scenario stays fixed). */
 typedef struct lp_reduced_state {
   double t;
-  double s[LP_REDUCED_NSTATE];
+  double s[LP_REDUCED_MAXSTATE]; /* the variant's state (reduced_variant.h) */
   lp_heavy_mode mode;
 } lp_reduced_state;
 

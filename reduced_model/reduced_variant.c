@@ -1,22 +1,33 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "reduced_variant.h"
 
-#include <math.h>
-
-/* The stick-to-slip test of eqs. 18 and 21: the weight M g against the light
- * side's tension at rest times e^{+-mu sigma}. */
-static void eq21_hold_margins(const lp_reduced_params *p, const double *s, double mu_hold,
-                              double *down, double *up) {
-  double tr = lp_static_light_tension(p, s);
-  double sigma = lp_wrap_angle(s[LP_THETA]);
-  *down = p->M * p->g - tr * exp(mu_hold * sigma);
-  *up = tr * exp(-mu_hold * sigma) - p->M * p->g;
+const lp_reduced_variant *lp_reduced_variant_of(lp_preset preset) {
+  switch (preset) {
+  case LP_PRESET_MASSIVE:
+    return &lp_variant_massive;
+  case LP_PRESET_LINKS:
+    return &lp_variant_links;
+  default:
+    return &lp_variant_eq21;
+  }
 }
 
-const lp_reduced_variant lp_variant_eq21 = {
-    "eq21",         lp_reduced_params_from, lp_reduced_rhs,
-    lp_heavy_accel, eq21_hold_margins,      lp_mode_from_rest,
-};
+int lp_reduced_state_size4(const lp_reduced_params *p) {
+  (void)p;
+  return LP_REDUCED_NSTATE;
+}
 
-const lp_reduced_variant *lp_reduced_variant_of(lp_preset preset) {
-  return preset == LP_PRESET_MASSIVE ? &lp_variant_massive : &lp_variant_eq21;
+void lp_reduced_release_state4(const lp_scenario *sc, const lp_reduced_params *p, double *s) {
+  (void)p;
+  s[LP_THETA] = sc->theta0;
+  s[LP_THETA_DOT] = sc->theta_dot0;
+  s[LP_Y] = sc->y0;
+  s[LP_Y_DOT] = sc->y_dot0;
+}
+
+void lp_reduced_light_bob4(const lp_reduced_params *p, const double *s, double l, double *x,
+                           double *y, double *theta, double *theta_dot) {
+  lp_light_position(p, s[LP_THETA], l, x, y);
+  *theta = s[LP_THETA];
+  *theta_dot = s[LP_THETA_DOT];
 }

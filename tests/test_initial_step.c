@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "integrator.h"
-#include "reduced_physics.h"
+#include "reduced_eq21.h"
 #include "test_util.h"
 #include "traj.h"
 

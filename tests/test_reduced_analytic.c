@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "reduced_eq21.h"
 #include "reduced_model.h"
 #include "test_util.h"
 

@@ -1,15 +1,19 @@
-/* The report's reduced equations as small pure functions: eq. (6) for the
- * light bob's angle, eq. (21) for the heavy bob, eq. (22) for the free length,
- * each with the assumption switches of lp_reduced_switches. SI units.
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* What every variant of the reduced model shares (reduced_variant.h): the
+ * state's first four numbers, the heavy bob's modes, the run's constants and
+ * the drape's geometry, as small pure functions. SI units.
  *
  * State: theta (rad, report convention), theta_dot (rad/s), y (m, heavy bob,
- * up positive, falling makes it negative), y_dot (m/s). */
-#ifndef LP_REDUCED_PHYSICS_H
-#define LP_REDUCED_PHYSICS_H
+ * up positive, falling makes it negative), y_dot (m/s); a variant may carry
+ * more after them (preset links: its other links, reduced_links.h). */
+#ifndef LP_REDUCED_PARAMS_H
+#define LP_REDUCED_PARAMS_H
 
 #include "scenario.h"
 
 enum { LP_THETA, LP_THETA_DOT, LP_Y, LP_Y_DOT, LP_REDUCED_NSTATE };
+/* The largest state a variant has (preset links at its 64 links). */
+enum { LP_REDUCED_MAXSTATE = 130 };
 
 /* How the heavy bob moves, which decides the sign of the capstan friction. */
 typedef enum {
@@ -47,9 +51,10 @@ typedef struct lp_reduced_params {
   int layer;       /* the layer the free side leaves: a discrete state the run holds through
                       each stretch of integration and changes at the layer's edge (an event),
                       so that no difference quotient straddles the edge; -1: from sigma */
-  /* Preset massive only (reduced_massive.c fills them; 0 for the others). */
+  /* Presets massive and links only (reduced_massive.c fills them; 0 for the others). */
   double string_length; /* S, total, m */
   double lambda_string; /* string mass / S, kg/m: the string's mass as the chain spreads it */
+  int links;            /* preset links: K, the free string's links (0 for the others) */
 } lp_reduced_params;
 
 void lp_reduced_params_from(const lp_scenario *sc, lp_reduced_params *p);
@@ -66,39 +71,12 @@ double lp_departure_radius(const lp_reduced_params *p, double theta);
 /* dl/dt = y_dot - r_d theta_dot, r_d the departure radius (both geometries). */
 double lp_free_length_rate(const lp_reduced_params *p, double theta, double theta_dot,
                            double y_dot);
-/* The light bob's quadratic air drag along the string (outward from the rod,
- * *radial) and across it (in theta's sense, *tangential), N: its velocity is
- * y_dot along the string (drape: the tangent point moves with the string) or
- * dl/dt (paper geometry, measured from the axis), and l theta_dot across. */
-void lp_light_drag(const lp_reduced_params *p, const double *state, double l, double *radial,
-                   double *tangential);
 /* expm1(x)/x, 1 at x = 0: the string-inertia factor (e^{mu sigma} - 1)/(mu sigma). */
 double lp_expm1_ratio(double x);
 /* Signed friction coefficient for a mode: +mu falling, -mu rising (slip direction on). */
 double lp_effective_mu(const lp_reduced_params *p, lp_heavy_mode mode);
 /* omega in eq. 21: the script's constant or theta_dot. */
 double lp_eq21_omega(const lp_reduced_params *p, double theta_dot);
-
-/* Heavy bob acceleration, eq. 21 generalised by the switches. Writes the
- * light-side tension T_r (eq. 18) and heavy-side tension T_v if non-NULL.
- * Returns NaN where the printed form is 0/0 (mu = 0 without mu_divided_out). */
-double lp_heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode, const double *state,
-                      double *tension_light, double *tension_heavy);
-/* Light bob angular acceleration, eq. 6. */
-double lp_theta_accel(const lp_reduced_params *p, double theta, double theta_dot, double l,
-                      double l_dot);
-/* d(state)/dt for a mode. Returns 0, or -1 when a value is not finite. */
-int lp_reduced_rhs(const lp_reduced_params *p, lp_heavy_mode mode, const double *state,
-                   double *dstate);
-
-/* Tension on the light side with the heavy bob at rest (eq. 18 with y'' = 0). */
-double lp_static_light_tension(const lp_reduced_params *p, const double *state);
-/* Static capstan test with coefficient mu_hold: 0 if the rod holds the heavy
- * bob (T_light e^{-mu sigma} <= M g <= T_light e^{mu sigma}), +1 if it must
- * slide down, -1 up. */
-int lp_capstan_hold(const lp_reduced_params *p, const double *state, double mu_hold);
-/* The mode the heavy bob takes from rest (y_dot = 0) by the switches. */
-lp_heavy_mode lp_mode_from_rest(const lp_reduced_params *p, const double *state);
 
 /* Light bob position in DESIGN.md's frame (x towards the light bob's release
  * side for theta0 < 0, i.e. mirrored from the report's figure). */

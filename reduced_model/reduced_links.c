@@ -1,0 +1,430 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Preset links: the free light-side string as K equal rigid links, each of
+ * length a = l / K, that share the free length l as the string winds and
+ * unwinds; the wrap, the hanging side, the capstan and the events are the
+ * massive preset's. docs/reduced_links.md derives what is computed here:
+ *
+ * Generalised coordinates phi_1..phi_K (the links' angles) and y; l = L +
+ * (y - y0) - r (phi_1 - theta0), the wrap sigma = pi + phi_1. The kinetic
+ * energy T = 1/2 x'^T M(q) x' of the whole string and both bobs, and V, give
+ * Lagrange's equations; they are evaluated in Kane's form, the virtual power
+ * of the material accelerations, with the one term the form needs at each
+ * node between two links: material passes through the node (the nodes sit at
+ * fixed fractions of l, not on the material) and turns there, which takes the
+ * force lambda w^2 (e_{j+1} - e_j) at the flow speed w = (1 - j / K) l'.
+ * Friction does no virtual work in the angles (turning a link at fixed y
+ * moves no wrapped string), so the K angle equations are friction-free; the
+ * y equation is the capstan of the heavy, moving string (reduced_massive.c)
+ * with the tension at the tangent point T_r = -R_F, R_F the free side's part
+ * of Lagrange's y equation.
+ *
+ * The free side's sums are written in the coordinates (phi, l), where each
+ * link's Jacobian is a few vectors (Lambda_k, gamma_j below), and carried to
+ * (phi, y) by l'' = y'' - r phi_1''. */
+#include "reduced_links.h"
+
+#include <math.h>
+#include <sundials/sundials_dense.h>
+
+#include "reduced_massive.h"
+
+void lp_links_params_from(const lp_scenario *sc, lp_reduced_params *p) {
+  lp_massive_params_from(sc, p);
+  p->links = sc->reduced.links;
+}
+
+int lp_links_state_size(const lp_reduced_params *p) { return 2 * (p->links + 1); }
+
+void lp_links_release_state(const lp_scenario *sc, const lp_reduced_params *p, double *s) {
+  const int K = p->links;
+  s[LP_Y] = sc->y0;
+  s[LP_Y_DOT] = sc->y_dot0;
+  for (int k = 1; k <= K; k++) {
+    s[lp_links_angle(K, k)] = sc->theta0;
+    s[lp_links_rate(K, k)] = sc->theta_dot0;
+  }
+}
+
+typedef struct vec2 {
+  double x, y;
+} vec2;
+
+static inline vec2 v2(double x, double y) { return (vec2){x, y}; }
+static inline vec2 add(vec2 a, vec2 b) { return v2(a.x + b.x, a.y + b.y); }
+static inline vec2 scaled(double c, vec2 a) { return v2(c * a.x, c * a.y); }
+static inline vec2 axpy(vec2 acc, double c, vec2 a) { return v2(acc.x + c * a.x, acc.y + c * a.y); }
+static inline double dot(vec2 a, vec2 b) { return a.x * b.x + a.y * b.y; }
+
+/* The free side at one state: its geometry and the sums Lagrange's equations
+ * need. Units: lengths m, rates 1/s; e along a link, t = de/dphi across it. */
+typedef struct free_chain {
+  int K;
+  double l, a, l_dot; /* free length, link length l / K, dl/dt */
+  vec2 e[LP_LINKS_MAX], t[LP_LINKS_MAX];
+  double w[LP_LINKS_MAX]; /* the links' angular rates */
+  /* Lambda_k: d(material velocity)/d(phi_k') of every point beyond link k
+   * (a t_k, and the tangent point's own motion r e_1 for k = 1); gamma_j:
+   * d(velocity)/dl' of link j's material; gamma_bob the light bob's. */
+  vec2 lever[LP_LINKS_MAX], gamma[LP_LINKS_MAX], gamma_bob;
+} free_chain;
+
+static void chain_of(const lp_reduced_params *p, const double *s, double y_dot, free_chain *c) {
+  const int K = p->links;
+  c->K = K;
+  c->l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
+  c->a = c->l / K;
+  c->l_dot = y_dot - p->r * s[LP_THETA_DOT];
+  vec2 before = v2(0, 0); /* sum of e_i over the links before j */
+  for (int k = 0; k < K; k++) {
+    double phi = s[lp_links_angle(K, k + 1)];
+    c->e[k] = v2(sin(phi), -cos(phi));
+    c->t[k] = v2(cos(phi), sin(phi));
+    c->w[k] = s[lp_links_rate(K, k + 1)];
+    c->lever[k] = scaled(c->a, c->t[k]);
+    /* link j's material slides out along it at (1 - j / K) l' (j from 0) */
+    c->gamma[k] = axpy(scaled(1.0 / K, before), 1.0 - (double)k / K, c->e[k]);
+    before = add(before, c->e[k]);
+  }
+  c->lever[0] = axpy(c->lever[0], p->r, c->e[0]);
+  c->gamma_bob = scaled(1.0 / K, before);
+}
+
+/* Lagrange's equations of the free side in the coordinates (phi_1..phi_K, l):
+ * mass matrix mass[i][j] (i, j <= K, K the index of l), the velocity terms
+ * h and the generalised gravity force grav. */
+typedef struct free_terms {
+  double mass[LP_LINKS_MAX + 1][LP_LINKS_MAX + 1];
+  double h[LP_LINKS_MAX + 1], grav[LP_LINKS_MAX + 1];
+} free_terms;
+
+static void mass_matrix(const lp_reduced_params *p, const free_chain *c, free_terms *f) {
+  const int K = c->K;
+  const double lam = p->lambda_string, m = p->m, a = c->a, r = p->r;
+  /* Gamma_{>k}: the sum of gamma_j over the links beyond k */
+  vec2 beyond[LP_LINKS_MAX];
+  vec2 acc = v2(0, 0);
+  for (int k = K - 1; k >= 0; k--) {
+    beyond[k] = acc;
+    acc = add(acc, c->gamma[k]);
+  }
+  double gg = 0;
+  for (int q = 0; q < K; q++) {
+    for (int pp = 0; pp <= q; pp++) {
+      double v = (lam * a * (K - 1 - q) + m) * dot(c->lever[pp], c->lever[q]);
+      if (pp < q)
+        v += lam * 0.5 * a * a * dot(c->lever[pp], c->t[q]);
+      else
+        v += lam * a * a * a / 3 + (q == 0 ? lam * a * r * r : 0);
+      f->mass[pp][q] = f->mass[q][pp] = v;
+    }
+    double v = lam * (a * dot(c->lever[q], beyond[q]) + 0.5 * a * a * dot(c->t[q], c->gamma[q])) +
+               m * dot(c->lever[q], c->gamma_bob);
+    if (q == 0)
+      v += lam * a * r;
+    f->mass[q][K] = f->mass[K][q] = v;
+    gg += dot(c->gamma[q], c->gamma[q]);
+  }
+  f->mass[K][K] = lam * a * gg + m * dot(c->gamma_bob, c->gamma_bob);
+}
+
+/* The velocity terms, Kane's form: each coordinate's Jacobian against the
+ * material accelerations at zero generalised accelerations, plus the turning
+ * of the material flow at the nodes between links. */
+static void velocity_terms(const lp_reduced_params *p, const free_chain *c, free_terms *f) {
+  const int K = c->K;
+  const double lam = p->lambda_string, m = p->m, a = c->a, r = p->r, ld = c->l_dot;
+  vec2 link_int[LP_LINKS_MAX], link_mom[LP_LINKS_MAX]; /* Int a dxi, Int xi a dxi over link j */
+  vec2 base = scaled(r * c->w[0] * c->w[0], c->t[0]); /* the tangent point's centripetal part */
+  for (int j = 0; j < K; j++) {
+    double wj = c->w[j];
+    /* at the start of link j: the nodes before it, then the Coriolis term of
+     * the material sliding out along it */
+    vec2 cj = axpy(base, 2 * (1.0 - (double)j / K) * ld * wj, c->t[j]);
+    vec2 centripetal = scaled(wj * wj, c->e[j]);
+    link_int[j] = axpy(scaled(a, cj), -0.5 * a * a, centripetal);
+    link_mom[j] = axpy(scaled(0.5 * a * a, cj), -a * a * a / 3, centripetal);
+    base = axpy(axpy(base, 2 * ld / K * wj, c->t[j]), -a * wj * wj, c->e[j]);
+  }
+  vec2 bob = base;
+  /* the nodes' turning forces, lambda w^2 (e_{j+1} - e_j) */
+  vec2 turn[LP_LINKS_MAX];
+  for (int j = 0; j + 1 < K; j++) {
+    double flow = (1.0 - (double)(j + 1) / K) * ld;
+    turn[j] = scaled(lam * flow * flow, add(c->e[j + 1], scaled(-1, c->e[j])));
+  }
+  vec2 beyond = scaled(m, bob), turns = v2(0, 0);
+  double hl = m * dot(c->gamma_bob, bob);
+  for (int k = K - 1; k >= 0; k--) {
+    if (k + 1 < K) {
+      turns = add(turns, turn[k]);
+      hl += dot(scaled(0.5, add(c->gamma[k], c->gamma[k + 1])), turn[k]);
+    }
+    double hk = dot(c->lever[k], add(beyond, turns)) + lam * dot(c->t[k], link_mom[k]);
+    if (k == 0)
+      hk += lam * r * dot(c->e[0], link_int[0]);
+    f->h[k] = hk;
+    hl += lam * dot(c->gamma[k], link_int[k]);
+    beyond = axpy(beyond, lam, link_int[k]);
+  }
+  f->h[K] = hl;
+}
+
+static void gravity_terms(const lp_reduced_params *p, const free_chain *c, free_terms *f) {
+  const int K = c->K;
+  const double lam = p->lambda_string, m = p->m, a = c->a, g = p->g;
+  vec2 sum_gamma = v2(0, 0);
+  for (int k = 0; k < K; k++) {
+    /* the weight's virtual power along (0, -g) */
+    vec2 lever = axpy(scaled(lam * a * (K - 1 - k) + m, c->lever[k]), lam * 0.5 * a * a, c->t[k]);
+    if (k == 0)
+      lever = axpy(lever, lam * a * p->r, c->e[0]);
+    f->grav[k] = -g * lever.y;
+    sum_gamma = add(sum_gamma, c->gamma[k]);
+  }
+  f->grav[K] = -g * (lam * a * sum_gamma.y + m * c->gamma_bob.y);
+}
+
+/* The free side's terms in the coordinates (phi, y): T^T (.) T with
+ * l = y - r phi_1 + const, so l'' = y'' - r phi_1''. */
+static void to_heavy_coordinates(const lp_reduced_params *p, int K, free_terms *f) {
+  const double r = p->r;
+  double m00 = f->mass[0][0], m0l = f->mass[0][K], mll = f->mass[K][K];
+  for (int j = 1; j <= K; j++) {
+    f->mass[0][j] -= r * f->mass[K][j];
+    f->mass[j][0] = f->mass[0][j];
+  }
+  f->mass[0][0] = m00 - 2 * r * m0l + r * r * mll;
+  f->h[0] -= r * f->h[K];
+  f->grav[0] -= r * f->grav[K];
+}
+
+static void free_terms_of(const lp_reduced_params *p, const double *s, double y_dot,
+                          free_chain *c, free_terms *f) {
+  chain_of(p, s, y_dot, c);
+  mass_matrix(p, c, f);
+  velocity_terms(p, c, f);
+  gravity_terms(p, c, f);
+  to_heavy_coordinates(p, c->K, f);
+}
+
+/* Solves A x = b for n unknowns with SUNDIALS' dense LU (partial pivoting);
+ * A is column-major, n x n. 0, or -1 when A is singular. */
+static int dense_solve(double *A, int n, double *b) {
+  double *cols[LP_LINKS_MAX + 1];
+  sunindextype pivots[LP_LINKS_MAX + 1];
+  for (int j = 0; j < n; j++)
+    cols[j] = A + (size_t)j * (size_t)n;
+  if (SUNDlsMat_denseGETRF(cols, n, n, pivots) != 0)
+    return -1;
+  SUNDlsMat_denseGETRS(cols, n, pivots, b);
+  return 0;
+}
+
+/* The accelerations of a mode: acc[0..K-1] the links' angular accelerations
+ * (acc[0] phi_1''), acc[K] = y''; the tension at the tangent point. While the
+ * heavy bob is stuck y' = y'' = 0 and the K angle equations stand alone;
+ * while it slides the capstan closes the system:
+ *     H (y'' + g) = T_v = (T_r - lambda y'^2) E + lambda y'^2 - W y'' - lambda r g G,
+ *     T_r = -(mass[K] . acc + h[K] - grav[K])  (the free side's pull at P),
+ * E, W, G as reduced_massive.c. */
+static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
+                         double *acc, double *tension_light) {
+  const int K = p->links;
+  const int stuck = mode == LP_HEAVY_STUCK || p->heavy_fixed;
+  const double y_dot = stuck ? 0.0 : s[LP_Y_DOT];
+  free_chain c;
+  free_terms f;
+  free_terms_of(p, s, y_dot, &c, &f);
+  const int n = stuck ? K : K + 1;
+  double A[(LP_LINKS_MAX + 1) * (LP_LINKS_MAX + 1)];
+  for (int j = 0; j < n; j++)
+    for (int i = 0; i < n; i++)
+      A[j * n + i] = f.mass[i][j];
+  for (int i = 0; i < K; i++)
+    acc[i] = f.grav[i] - f.h[i];
+  acc[K] = 0;
+  if (!stuck) {
+    const double lam = p->lambda_string, g = p->g;
+    double sigma = lp_wrap_angle(s[LP_THETA]);
+    double H = p->M + lam * lp_massive_hanging_length(p, s[LP_THETA], c.l);
+    double mu = lp_effective_mu(p, mode);
+    double x = mu * sigma, e = exp(x);
+    double inertia = lam * p->r * sigma * lp_expm1_ratio(x); /* W */
+    for (int j = 0; j < K + 1; j++)
+      A[j * n + K] = e * f.mass[K][j];
+    A[K * n + K] += H + inertia;
+    acc[K] = e * (f.grav[K] - f.h[K]) - H * g - lam * y_dot * y_dot * expm1(x) -
+             lam * p->r * g * lp_massive_wrap_weight(mu, sigma);
+  }
+  if (dense_solve(A, n, acc) != 0)
+    return -1;
+  double pull = f.h[K] - f.grav[K];
+  for (int j = 0; j < n; j++)
+    pull += f.mass[K][j] * acc[j];
+  if (tension_light)
+    *tension_light = -pull;
+  return 0;
+}
+
+double lp_links_heavy_accel(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
+                            double *tension_light, double *tension_heavy) {
+  if (p->heavy_fixed)
+    mode = LP_HEAVY_STUCK;
+  double acc[LP_LINKS_MAX + 1], tr = NAN;
+  double a = accelerations(p, mode, s, acc, &tr) == 0 ? acc[p->links] : NAN;
+  if (tension_light)
+    *tension_light = tr;
+  if (tension_heavy)
+    *tension_heavy = p->heavy_fixed ? tr : p->M * (a + p->g);
+  return a;
+}
+
+double lp_links_static_light_tension(const lp_reduced_params *p, const double *s) {
+  double tr;
+  lp_links_heavy_accel(p, LP_HEAVY_STUCK, s, &tr, NULL);
+  return tr;
+}
+
+int lp_links_rhs(const lp_reduced_params *p, lp_heavy_mode mode, const double *s, double *ds) {
+  if (p->heavy_fixed)
+    mode = LP_HEAVY_STUCK;
+  const int K = p->links, n = lp_links_state_size(p);
+  double acc[LP_LINKS_MAX + 1];
+  if (accelerations(p, mode, s, acc, NULL) != 0)
+    return -1;
+  for (int k = 1; k <= K; k++) {
+    ds[lp_links_angle(K, k)] = s[lp_links_rate(K, k)];
+    ds[lp_links_rate(K, k)] = acc[k - 1];
+  }
+  ds[LP_Y] = mode == LP_HEAVY_STUCK ? 0.0 : s[LP_Y_DOT];
+  ds[LP_Y_DOT] = acc[K];
+  for (int i = 0; i < n; i++)
+    if (!isfinite(ds[i]))
+      return -1;
+  return 0;
+}
+
+/* The hanging side's weight against the rod's static grip (reduced_massive.c). */
+static void hold_margins(const lp_reduced_params *p, const double *s, double mu_hold, double *down,
+                         double *up) {
+  double tr = lp_links_static_light_tension(p, s);
+  double sigma = lp_wrap_angle(s[LP_THETA]);
+  double w = p->lambda_string * p->r * p->g;
+  double hi = tr * exp(mu_hold * sigma) - w * lp_massive_wrap_weight(mu_hold, sigma);
+  double lo = tr * exp(-mu_hold * sigma) - w * lp_massive_wrap_weight(-mu_hold, sigma);
+  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
+  double weight = (p->M + p->lambda_string * lp_massive_hanging_length(p, s[LP_THETA], l)) * p->g;
+  *down = weight - hi;
+  *up = lo - weight;
+}
+
+static lp_heavy_mode mode_from_rest(const lp_reduced_params *p, const double *s) {
+  if (p->heavy_fixed)
+    return LP_HEAVY_STUCK;
+  if (p->sw.sticking) {
+    double down, up;
+    hold_margins(p, s, p->mu_static, &down, &up);
+    if (down <= 0 && up <= 0)
+      return LP_HEAVY_STUCK;
+  }
+  if (p->sw.friction_direction == LP_FRICTION_FIXED)
+    return LP_HEAVY_SLIP_DOWN;
+  if (lp_links_heavy_accel(p, LP_HEAVY_SLIP_DOWN, s, NULL, NULL) < 0)
+    return LP_HEAVY_SLIP_DOWN;
+  if (lp_links_heavy_accel(p, LP_HEAVY_SLIP_UP, s, NULL, NULL) > 0)
+    return LP_HEAVY_SLIP_UP;
+  return LP_HEAVY_STUCK; /* neither direction of slip is consistent */
+}
+
+double lp_links_energy(const lp_reduced_params *p, lp_heavy_mode mode, const double *s) {
+  const int K = p->links;
+  const double lam = p->lambda_string, g = p->g, r = p->r;
+  double y_dot = mode == LP_HEAVY_STUCK || p->heavy_fixed ? 0.0 : s[LP_Y_DOT];
+  free_chain c;
+  free_terms f;
+  free_terms_of(p, s, y_dot, &c, &f);
+  double rate[LP_LINKS_MAX + 1];
+  for (int k = 0; k < K; k++)
+    rate[k] = c.w[k];
+  rate[K] = y_dot;
+  double kinetic = 0;
+  for (int i = 0; i <= K; i++)
+    for (int j = 0; j <= K; j++)
+      kinetic += 0.5 * rate[i] * f.mass[i][j] * rate[j];
+  double sigma = lp_wrap_angle(s[LP_THETA]);
+  double h = lp_massive_hanging_length(p, s[LP_THETA], c.l);
+  kinetic += 0.5 * (p->M + lam * (h + r * sigma)) * y_dot * y_dot;
+  /* heights: the tangent point at -r sin(phi_1), each link's centre of mass
+   * half a link beyond its start */
+  double node_y = -r * c.t[0].y, free_side = 0;
+  for (int k = 0; k < K; k++) {
+    free_side += lam * c.a * (node_y + 0.5 * c.a * c.e[k].y);
+    node_y += c.a * c.e[k].y;
+  }
+  free_side += p->m * node_y;
+  double potential = -p->M * g * h - 0.5 * lam * g * h * h + lam * g * r * r * (1 - cos(sigma)) +
+                     g * free_side;
+  return kinetic + potential;
+}
+
+void lp_links_nodes(const lp_reduced_params *p, const double *s, double *x, double *y) {
+  const int K = p->links;
+  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]), a = l / K;
+  double px = -p->r * cos(s[LP_THETA]), py = -p->r * sin(s[LP_THETA]);
+  x[0] = -px; /* DESIGN.md's frame mirrors the report's x */
+  y[0] = py;
+  for (int k = 1; k <= K; k++) {
+    double phi = s[lp_links_angle(K, k)];
+    px += a * sin(phi);
+    py -= a * cos(phi);
+    x[k] = -px;
+    y[k] = py;
+  }
+}
+
+void lp_links_chord(const lp_reduced_params *p, const double *s, double *theta, double *theta_dot) {
+  const int K = p->links;
+  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]), a = l / K;
+  double l_dot = s[LP_Y_DOT] - p->r * s[LP_THETA_DOT];
+  /* d = bob - P = a sum e_k, and its rate (the tangent point's motion along
+   * e_1 is not the chord's) */
+  double dx = 0, dy = 0, vx = 0, vy = 0;
+  for (int k = 1; k <= K; k++) {
+    double phi = s[lp_links_angle(K, k)], w = s[lp_links_rate(K, k)];
+    double sn = sin(phi), cs = cos(phi);
+    dx += a * sn;
+    dy -= a * cs;
+    vx += (l_dot / K) * sn + a * w * cs;
+    vy += -(l_dot / K) * cs + a * w * sn;
+  }
+  double phi1 = s[LP_THETA];
+  /* the chord's angle from e_r(phi_1): atan2 of its components across and along */
+  double along = dx * sin(phi1) - dy * cos(phi1), across = dx * cos(phi1) + dy * sin(phi1);
+  *theta = phi1 + atan2(across, along);
+  double d2 = dx * dx + dy * dy;
+  /* e_r(theta) = (sin, -cos) = d / |d|: theta' = (d x d') / |d|^2 with x = (dx, dy) */
+  *theta_dot = d2 > 0 ? (dx * vy - dy * vx) / d2 : s[LP_THETA_DOT];
+}
+
+static void light_bob(const lp_reduced_params *p, const double *s, double l, double *x, double *y,
+                      double *theta, double *theta_dot) {
+  (void)l;
+  double nx[LP_LINKS_MAX + 1], ny[LP_LINKS_MAX + 1];
+  lp_links_nodes(p, s, nx, ny);
+  *x = nx[p->links];
+  *y = ny[p->links];
+  lp_links_chord(p, s, theta, theta_dot);
+}
+
+const lp_reduced_variant lp_variant_links = {
+    "links",
+    lp_links_params_from,
+    lp_links_state_size,
+    lp_links_release_state,
+    lp_links_rhs,
+    lp_links_heavy_accel,
+    hold_margins,
+    mode_from_rest,
+    light_bob,
+    0,
+};
