@@ -59,7 +59,11 @@ static inline double dot(vec2 a, vec2 b) { return a.x * b.x + a.y * b.y; }
  * need. Units: lengths m, rates 1/s; e along a link, t = de/dphi across it. */
 typedef struct free_chain {
   int K;
-  double l, a, l_dot; /* free length, link length l / K, dl/dt */
+  double l, l_dot;             /* free length, dl/dt */
+  double len[LP_LINKS_MAX];    /* link j's length, w_j l */
+  double frac[LP_LINKS_MAX];   /* w_j, the share of l link j holds */
+  double flow[LP_LINKS_MAX];   /* 1 - W_j, W_j the share up to the start of link j: its material
+                                  slides out along it at flow[j] l' */
   vec2 e[LP_LINKS_MAX], t[LP_LINKS_MAX];
   double w[LP_LINKS_MAX]; /* the links' angular rates */
   /* Lambda_k: d(material velocity)/d(phi_k') of every point beyond link k
@@ -68,25 +72,37 @@ typedef struct free_chain {
   vec2 lever[LP_LINKS_MAX], gamma[LP_LINKS_MAX], gamma_bob;
 } free_chain;
 
+/* The share of l each link holds: the nodes sit at W_j = (j / K)^2 of the
+ * free length from the tangent point, so that the links are short where the
+ * bend forms and the capstan grips. Equal links (W_j = j / K) converge as
+ * 1 / K; these as 1 / K^2 (docs/reduced_links.md, "Convergence in K"). */
+static void link_shares(int K, double *w) {
+  for (int j = 0; j < K; j++)
+    w[j] = (2.0 * j + 1.0) / ((double)K * K);
+}
+
 static void chain_of(const lp_reduced_params *p, const double *s, double y_dot, free_chain *c) {
   const int K = p->links;
   c->K = K;
   c->l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
-  c->a = c->l / K;
   c->l_dot = y_dot - p->r * s[LP_THETA_DOT];
-  vec2 before = v2(0, 0); /* sum of e_i over the links before j */
+  link_shares(K, c->frac);
+  vec2 before = v2(0, 0); /* sum of w_i e_i over the links before j */
+  double upto = 0;
   for (int k = 0; k < K; k++) {
     double phi = s[lp_links_angle(K, k + 1)];
+    c->len[k] = c->frac[k] * c->l;
+    c->flow[k] = 1.0 - upto;
     c->e[k] = v2(sin(phi), -cos(phi));
     c->t[k] = v2(cos(phi), sin(phi));
     c->w[k] = s[lp_links_rate(K, k + 1)];
-    c->lever[k] = scaled(c->a, c->t[k]);
-    /* link j's material slides out along it at (1 - j / K) l' (j from 0) */
-    c->gamma[k] = axpy(scaled(1.0 / K, before), 1.0 - (double)k / K, c->e[k]);
-    before = add(before, c->e[k]);
+    c->lever[k] = scaled(c->len[k], c->t[k]);
+    c->gamma[k] = axpy(before, c->flow[k], c->e[k]);
+    before = axpy(before, c->frac[k], c->e[k]);
+    upto += c->frac[k];
   }
   c->lever[0] = axpy(c->lever[0], p->r, c->e[0]);
-  c->gamma_bob = scaled(1.0 / K, before);
+  c->gamma_bob = before;
 }
 
 /* Lagrange's equations of the free side in the coordinates (phi_1..phi_K, l):
@@ -99,32 +115,37 @@ typedef struct free_terms {
 
 static void mass_matrix(const lp_reduced_params *p, const free_chain *c, free_terms *f) {
   const int K = c->K;
-  const double lam = p->lambda_string, m = p->m, a = c->a, r = p->r;
-  /* Gamma_{>k}: the sum of gamma_j over the links beyond k */
+  const double lam = p->lambda_string, m = p->m, r = p->r;
+  /* beyond the link k: the string's mass and its sum of a_j gamma_j */
   vec2 beyond[LP_LINKS_MAX];
+  double mass_beyond[LP_LINKS_MAX];
   vec2 acc = v2(0, 0);
+  double macc = 0;
   for (int k = K - 1; k >= 0; k--) {
     beyond[k] = acc;
-    acc = add(acc, c->gamma[k]);
+    mass_beyond[k] = macc;
+    acc = axpy(acc, c->len[k], c->gamma[k]);
+    macc += lam * c->len[k];
   }
   double gg = 0;
   for (int q = 0; q < K; q++) {
+    double a = c->len[q];
     for (int pp = 0; pp <= q; pp++) {
-      double v = (lam * a * (K - 1 - q) + m) * dot(c->lever[pp], c->lever[q]);
+      double v = (mass_beyond[q] + m) * dot(c->lever[pp], c->lever[q]);
       if (pp < q)
         v += lam * 0.5 * a * a * dot(c->lever[pp], c->t[q]);
       else
         v += lam * a * a * a / 3 + (q == 0 ? lam * a * r * r : 0);
       f->mass[pp][q] = f->mass[q][pp] = v;
     }
-    double v = lam * (a * dot(c->lever[q], beyond[q]) + 0.5 * a * a * dot(c->t[q], c->gamma[q])) +
+    double v = lam * (dot(c->lever[q], beyond[q]) + 0.5 * a * a * dot(c->t[q], c->gamma[q])) +
                m * dot(c->lever[q], c->gamma_bob);
     if (q == 0)
       v += lam * a * r;
     f->mass[q][K] = f->mass[K][q] = v;
-    gg += dot(c->gamma[q], c->gamma[q]);
+    gg += a * dot(c->gamma[q], c->gamma[q]);
   }
-  f->mass[K][K] = lam * a * gg + m * dot(c->gamma_bob, c->gamma_bob);
+  f->mass[K][K] = lam * gg + m * dot(c->gamma_bob, c->gamma_bob);
 }
 
 /* The velocity terms, Kane's form: each coordinate's Jacobian against the
@@ -132,24 +153,24 @@ static void mass_matrix(const lp_reduced_params *p, const free_chain *c, free_te
  * of the material flow at the nodes between links. */
 static void velocity_terms(const lp_reduced_params *p, const free_chain *c, free_terms *f) {
   const int K = c->K;
-  const double lam = p->lambda_string, m = p->m, a = c->a, r = p->r, ld = c->l_dot;
+  const double lam = p->lambda_string, m = p->m, r = p->r, ld = c->l_dot;
   vec2 link_int[LP_LINKS_MAX], link_mom[LP_LINKS_MAX]; /* Int a dxi, Int xi a dxi over link j */
   vec2 base = scaled(r * c->w[0] * c->w[0], c->t[0]); /* the tangent point's centripetal part */
   for (int j = 0; j < K; j++) {
-    double wj = c->w[j];
+    double wj = c->w[j], a = c->len[j];
     /* at the start of link j: the nodes before it, then the Coriolis term of
      * the material sliding out along it */
-    vec2 cj = axpy(base, 2 * (1.0 - (double)j / K) * ld * wj, c->t[j]);
+    vec2 cj = axpy(base, 2 * c->flow[j] * ld * wj, c->t[j]);
     vec2 centripetal = scaled(wj * wj, c->e[j]);
     link_int[j] = axpy(scaled(a, cj), -0.5 * a * a, centripetal);
     link_mom[j] = axpy(scaled(0.5 * a * a, cj), -a * a * a / 3, centripetal);
-    base = axpy(axpy(base, 2 * ld / K * wj, c->t[j]), -a * wj * wj, c->e[j]);
+    base = axpy(axpy(base, 2 * ld * c->frac[j] * wj, c->t[j]), -a * wj * wj, c->e[j]);
   }
   vec2 bob = base;
-  /* the nodes' turning forces, lambda w^2 (e_{j+1} - e_j) */
+  /* the nodes' turning forces, lambda w^2 (e_{j+1} - e_j), w = (1 - W_{j+1}) l' */
   vec2 turn[LP_LINKS_MAX];
   for (int j = 0; j + 1 < K; j++) {
-    double flow = (1.0 - (double)(j + 1) / K) * ld;
+    double flow = c->flow[j + 1] * ld;
     turn[j] = scaled(lam * flow * flow, add(c->e[j + 1], scaled(-1, c->e[j])));
   }
   vec2 beyond = scaled(m, bob), turns = v2(0, 0);
@@ -171,17 +192,20 @@ static void velocity_terms(const lp_reduced_params *p, const free_chain *c, free
 
 static void gravity_terms(const lp_reduced_params *p, const free_chain *c, free_terms *f) {
   const int K = c->K;
-  const double lam = p->lambda_string, m = p->m, a = c->a, g = p->g;
+  const double lam = p->lambda_string, m = p->m, g = p->g;
   vec2 sum_gamma = v2(0, 0);
-  for (int k = 0; k < K; k++) {
+  double mass_beyond = 0;
+  for (int k = K - 1; k >= 0; k--) {
+    double a = c->len[k];
     /* the weight's virtual power along (0, -g) */
-    vec2 lever = axpy(scaled(lam * a * (K - 1 - k) + m, c->lever[k]), lam * 0.5 * a * a, c->t[k]);
+    vec2 lever = axpy(scaled(mass_beyond + m, c->lever[k]), lam * 0.5 * a * a, c->t[k]);
     if (k == 0)
       lever = axpy(lever, lam * a * p->r, c->e[0]);
     f->grav[k] = -g * lever.y;
-    sum_gamma = add(sum_gamma, c->gamma[k]);
+    sum_gamma = axpy(sum_gamma, a, c->gamma[k]);
+    mass_beyond += lam * a;
   }
-  f->grav[K] = -g * (lam * a * sum_gamma.y + m * c->gamma_bob.y);
+  f->grav[K] = -g * (lam * sum_gamma.y + m * c->gamma_bob.y);
 }
 
 /* The free side's terms in the coordinates (phi, y): T^T (.) T with
@@ -207,16 +231,16 @@ static void free_terms_of(const lp_reduced_params *p, const double *s, double y_
   to_heavy_coordinates(p, c->K, f);
 }
 
-/* Solves A x = b for n unknowns with SUNDIALS' dense LU (partial pivoting);
- * A is column-major, n x n. 0, or -1 when A is singular. */
+/* Solves A x = b for n unknowns, A symmetric positive definite (a kinetic
+ * energy's matrix), with SUNDIALS' dense Cholesky factorisation; A is
+ * column-major, n x n. 0, or -1 when A is not positive definite. */
 static int dense_solve(double *A, int n, double *b) {
   double *cols[LP_LINKS_MAX + 1];
-  sunindextype pivots[LP_LINKS_MAX + 1];
   for (int j = 0; j < n; j++)
     cols[j] = A + (size_t)j * (size_t)n;
-  if (SUNDlsMat_denseGETRF(cols, n, n, pivots) != 0)
+  if (SUNDlsMat_densePOTRF(cols, n) != 0)
     return -1;
-  SUNDlsMat_denseGETRS(cols, n, pivots, b);
+  SUNDlsMat_densePOTRS(cols, n, b);
   return 0;
 }
 
@@ -226,7 +250,9 @@ static int dense_solve(double *A, int n, double *b) {
  * while it slides the capstan closes the system:
  *     H (y'' + g) = T_v = (T_r - lambda y'^2) E + lambda y'^2 - W y'' - lambda r g G,
  *     T_r = -(mass[K] . acc + h[K] - grav[K])  (the free side's pull at P),
- * E, W, G as reduced_massive.c. */
+ * E, W, G as reduced_massive.c. Divided by E the y equation keeps the matrix
+ * symmetric and positive definite: the free side's mass matrix with (H + W) / E
+ * added to its y entry. */
 static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
                          double *acc, double *tension_light) {
   const int K = p->links;
@@ -240,21 +266,21 @@ static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const d
   for (int j = 0; j < n; j++)
     for (int i = 0; i < n; i++)
       A[j * n + i] = f.mass[i][j];
-  for (int i = 0; i < K; i++)
+  for (int i = 0; i <= K; i++)
     acc[i] = f.grav[i] - f.h[i];
-  acc[K] = 0;
-  if (!stuck) {
+  if (stuck) {
+    acc[K] = 0;
+  } else {
     const double lam = p->lambda_string, g = p->g;
     double sigma = lp_wrap_angle(s[LP_THETA]);
     double H = p->M + lam * lp_massive_hanging_length(p, s[LP_THETA], c.l);
     double mu = lp_effective_mu(p, mode);
     double x = mu * sigma, e = exp(x);
     double inertia = lam * p->r * sigma * lp_expm1_ratio(x); /* W */
-    for (int j = 0; j < K + 1; j++)
-      A[j * n + K] = e * f.mass[K][j];
-    A[K * n + K] += H + inertia;
-    acc[K] = e * (f.grav[K] - f.h[K]) - H * g - lam * y_dot * y_dot * expm1(x) -
-             lam * p->r * g * lp_massive_wrap_weight(mu, sigma);
+    A[K * n + K] += (H + inertia) / e;
+    acc[K] -= (H * g + lam * y_dot * y_dot * expm1(x) +
+               lam * p->r * g * lp_massive_wrap_weight(mu, sigma)) /
+              e;
   }
   if (dense_solve(A, n, acc) != 0)
     return -1;
@@ -358,8 +384,8 @@ double lp_links_energy(const lp_reduced_params *p, lp_heavy_mode mode, const dou
    * half a link beyond its start */
   double node_y = -r * c.t[0].y, free_side = 0;
   for (int k = 0; k < K; k++) {
-    free_side += lam * c.a * (node_y + 0.5 * c.a * c.e[k].y);
-    node_y += c.a * c.e[k].y;
+    free_side += lam * c.len[k] * (node_y + 0.5 * c.len[k] * c.e[k].y);
+    node_y += c.len[k] * c.e[k].y;
   }
   free_side += p->m * node_y;
   double potential = -p->M * g * h - 0.5 * lam * g * h * h + lam * g * r * r * (1 - cos(sigma)) +
@@ -369,12 +395,13 @@ double lp_links_energy(const lp_reduced_params *p, lp_heavy_mode mode, const dou
 
 void lp_links_nodes(const lp_reduced_params *p, const double *s, double *x, double *y) {
   const int K = p->links;
-  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]), a = l / K;
+  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]), w[LP_LINKS_MAX];
+  link_shares(K, w);
   double px = -p->r * cos(s[LP_THETA]), py = -p->r * sin(s[LP_THETA]);
   x[0] = -px; /* DESIGN.md's frame mirrors the report's x */
   y[0] = py;
   for (int k = 1; k <= K; k++) {
-    double phi = s[lp_links_angle(K, k)];
+    double phi = s[lp_links_angle(K, k)], a = w[k - 1] * l;
     px += a * sin(phi);
     py -= a * cos(phi);
     x[k] = -px;
@@ -384,18 +411,19 @@ void lp_links_nodes(const lp_reduced_params *p, const double *s, double *x, doub
 
 void lp_links_chord(const lp_reduced_params *p, const double *s, double *theta, double *theta_dot) {
   const int K = p->links;
-  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]), a = l / K;
+  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]), w[LP_LINKS_MAX];
+  link_shares(K, w);
   double l_dot = s[LP_Y_DOT] - p->r * s[LP_THETA_DOT];
   /* d = bob - P = a sum e_k, and its rate (the tangent point's motion along
    * e_1 is not the chord's) */
   double dx = 0, dy = 0, vx = 0, vy = 0;
   for (int k = 1; k <= K; k++) {
-    double phi = s[lp_links_angle(K, k)], w = s[lp_links_rate(K, k)];
-    double sn = sin(phi), cs = cos(phi);
+    double phi = s[lp_links_angle(K, k)], rate = s[lp_links_rate(K, k)];
+    double sn = sin(phi), cs = cos(phi), a = w[k - 1] * l, a_dot = w[k - 1] * l_dot;
     dx += a * sn;
     dy -= a * cs;
-    vx += (l_dot / K) * sn + a * w * cs;
-    vy += -(l_dot / K) * cs + a * w * sn;
+    vx += a_dot * sn + a * rate * cs;
+    vy += -a_dot * cs + a * rate * sn;
   }
   double phi1 = s[LP_THETA];
   /* the chord's angle from e_r(phi_1): atan2 of its components across and along */
