@@ -61,8 +61,7 @@ static int build(const lp_cli_scenario *o, lp_base default_base, lp_scenario_bui
   lp_base base = default_base;
   lp_preset preset;
   if (!o->scenario_path && requested_preset(o, &preset))
-    base = preset == LP_PRESET_CORRECTED || preset == LP_PRESET_MASSIVE ||
-                   preset == LP_PRESET_LINKS
+    base = preset == LP_PRESET_CORRECTED || preset == LP_PRESET_MASSIVE || preset == LP_PRESET_LINKS
                ? LP_BASE_EXPERIMENT
                : LP_BASE_SCRIPT;
   if (o->scenario_path)

@@ -7,7 +7,8 @@
 #include <string.h>
 #include <strings.h>
 
-static const char *const preset_names[] = {"paper-code", "paper", "corrected", "massive", "links", NULL};
+static const char *const preset_names[] = {"paper-code", "paper", "corrected",
+                                           "massive",    "links", NULL};
 static const char *const method_names[] = {"cvode", "cvode-bdf", "arkode-dp", NULL};
 static const char *const omega_names[] = {"constant", "theta_dot", NULL};
 static const char *const geometry_names[] = {"paper", "drape", NULL};
@@ -589,8 +590,8 @@ int lp_builder_finish(lp_scenario_builder *b, lp_scenario *out, lp_error *err) {
   RULE(rc->preset == LP_PRESET_LINKS || !key_given(&c, "reduced", "links"), "reduced", "links",
        "reduced.links is the links preset's; set reduced.preset = links (the preset is %s)",
        lp_preset_name(rc->preset));
-  RULE(b->for_multibody || rc->preset != LP_PRESET_LINKS || !sc->thick_wrap, "string",
-       "thick_wrap", "the links preset has no thick wrap (one layer of radius rod.radius)");
+  RULE(b->for_multibody || rc->preset != LP_PRESET_LINKS || !sc->thick_wrap, "string", "thick_wrap",
+       "the links preset has no thick wrap (one layer of radius rod.radius)");
   RULE(b->for_multibody || rc->preset != LP_PRESET_LINKS || !sc->air_drag, "air", "drag",
        "the links preset has no air drag (the chain has it: lp multibody)");
   /* (the reduced model's rule: the chain has its own geometry) */

@@ -59,11 +59,11 @@ static inline double dot(vec2 a, vec2 b) { return a.x * b.x + a.y * b.y; }
  * need. Units: lengths m, rates 1/s; e along a link, t = de/dphi across it. */
 typedef struct free_chain {
   int K;
-  double l, l_dot;             /* free length, dl/dt */
-  double len[LP_LINKS_MAX];    /* link j's length, w_j l */
-  double frac[LP_LINKS_MAX];   /* w_j, the share of l link j holds */
-  double flow[LP_LINKS_MAX];   /* 1 - W_j, W_j the share up to the start of link j: its material
-                                  slides out along it at flow[j] l' */
+  double l, l_dot;           /* free length, dl/dt */
+  double len[LP_LINKS_MAX];  /* link j's length, w_j l */
+  double frac[LP_LINKS_MAX]; /* w_j, the share of l link j holds */
+  double flow[LP_LINKS_MAX]; /* 1 - W_j, W_j the share up to the start of link j: its material
+                                slides out along it at flow[j] l' */
   vec2 e[LP_LINKS_MAX], t[LP_LINKS_MAX];
   double w[LP_LINKS_MAX]; /* the links' angular rates */
   /* Lambda_k: d(material velocity)/d(phi_k') of every point beyond link k
@@ -155,7 +155,7 @@ static void velocity_terms(const lp_reduced_params *p, const free_chain *c, free
   const int K = c->K;
   const double lam = p->lambda_string, m = p->m, r = p->r, ld = c->l_dot;
   vec2 link_int[LP_LINKS_MAX], link_mom[LP_LINKS_MAX]; /* Int a dxi, Int xi a dxi over link j */
-  vec2 base = scaled(r * c->w[0] * c->w[0], c->t[0]); /* the tangent point's centripetal part */
+  vec2 base = scaled(r * c->w[0] * c->w[0], c->t[0]);  /* the tangent point's centripetal part */
   for (int j = 0; j < K; j++) {
     double wj = c->w[j], a = c->len[j];
     /* at the start of link j: the nodes before it, then the Coriolis term of
@@ -222,8 +222,8 @@ static void to_heavy_coordinates(const lp_reduced_params *p, int K, free_terms *
   f->grav[0] -= r * f->grav[K];
 }
 
-static void free_terms_of(const lp_reduced_params *p, const double *s, double y_dot,
-                          free_chain *c, free_terms *f) {
+static void free_terms_of(const lp_reduced_params *p, const double *s, double y_dot, free_chain *c,
+                          free_terms *f) {
   chain_of(p, s, y_dot, c);
   mass_matrix(p, c, f);
   velocity_terms(p, c, f);
@@ -388,8 +388,8 @@ double lp_links_energy(const lp_reduced_params *p, lp_heavy_mode mode, const dou
     node_y += c.len[k] * c.e[k].y;
   }
   free_side += p->m * node_y;
-  double potential = -p->M * g * h - 0.5 * lam * g * h * h + lam * g * r * r * (1 - cos(sigma)) +
-                     g * free_side;
+  double potential =
+      -p->M * g * h - 0.5 * lam * g * h * h + lam * g * r * r * (1 - cos(sigma)) + g * free_side;
   return kinetic + potential;
 }
 

@@ -32,6 +32,9 @@ typedef struct run_context {
   lp_reduced_params p;
   lp_heavy_mode mode;
   double wound_length;
+  int n; /* the variant's state size */
+  lp_reduced_row_hook on_row;
+  void *row_user;
   int rhs_failed;
   double fail_t;
   /* Sensitivity runs: CVODES perturbs sens_p in place; the rhs then takes
@@ -103,6 +106,8 @@ static int roots(double t, const double *y, double *g, void *user) {
 }
 
 int lp_reduced_workspace_init(lp_reduced_workspace *ws, lp_error *err) {
+  ws->on_row = NULL;
+  ws->row_user = NULL;
   return lp_integrator_create(&ws->ig, LP_REDUCED_NSTATE, err);
 }
 
@@ -180,6 +185,8 @@ static int record_row(lp_traj *traj, const run_context *c, double t, const doubl
                       lp_error *err) {
   double row[NCOLS];
   compute_row(c, &c->p, t, s, row);
+  if (c->on_row)
+    c->on_row(c->row_user, t, s, c->n, c->p.heavy_fixed ? LP_HEAVY_STUCK : c->mode);
   return lp_traj_append(traj, row, err);
 }
 
@@ -387,7 +394,9 @@ static int run_setup(run *r) {
   if (c->p.thick_wrap)
     c->p.layer = lp_wrap_layer(lp_wrap_angle(sc->theta0));
   const lp_reduced_params *p = &c->p;
-  r->n = c->v->state_size(p);
+  r->n = c->n = c->v->state_size(p);
+  c->on_row = r->ws->on_row;
+  c->row_user = r->ws->row_user;
   /* Sensitivities come from CVODES: CVODE Adams unless BDF was asked for. */
   r->method = sc->reduced.method;
   lp_reduced_sens *sens = r->sens;

@@ -9,9 +9,17 @@
 #include "summary.h"
 #include "traj.h"
 
+/* Called at every trajectory row with the variant's whole state (n numbers:
+ * preset links has its links' angles there, which the trajectory's columns
+ * do not hold) and the heavy bob's mode; NULL: none. */
+typedef void (*lp_reduced_row_hook)(void *user, double t, const double *state, int n,
+                                    lp_heavy_mode mode);
+
 /* Reusable solver memory: one per thread in sweeps. */
 typedef struct lp_reduced_workspace {
   lp_integrator ig;
+  lp_reduced_row_hook on_row; /* set after lp_reduced_workspace_init, or left NULL */
+  void *row_user;
 } lp_reduced_workspace;
 
 int lp_reduced_workspace_init(lp_reduced_workspace *ws, lp_error *err);

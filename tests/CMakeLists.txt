@@ -10,22 +10,6 @@ function(lp_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 
-lp_test(test_reduced_script)
-add_test(NAME reduced.script_vs_octave COMMAND test_reduced_script
-         ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/paper_code_octave.csv)
-lp_test(test_initial_step)
-add_test(NAME reduced.initial_step_vs_scipy COMMAND test_initial_step
-         ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/initial_step_scipy.csv)
-lp_test(test_reduced_analytic)
-add_test(NAME reduced.analytic_limits COMMAND test_reduced_analytic cvode)
-add_test(NAME reduced.analytic_limits_arkode_dp COMMAND test_reduced_analytic arkode-dp)
-# CVODES' forward sensitivities, with the jump conditions at events, against
-# central differences of the model at tight tolerances (1e-4 relative).
-lp_test(test_reduced_hypotheses)
-add_test(NAME reduced.hypotheses COMMAND test_reduced_hypotheses cvode)
-add_test(NAME reduced.hypotheses_arkode_dp COMMAND test_reduced_hypotheses arkode-dp)
-lp_test(test_reduced_sensitivity)
-add_test(NAME reduced.sensitivity_vs_finite_differences COMMAND test_reduced_sensitivity)
 # lp fit recovers known parameters from synthetic noisy data of each model,
 # in each data format, and reports uncertainties that match the scatter of
 # 20 fits (tests/test_fit_recovery.c).
@@ -41,11 +25,6 @@ lp_fit_case(multibody_trajectory)
 lp_fit_case(multibody_drop_table)
 set_tests_properties(fit.recovery_multibody_trajectory fit.recovery_multibody_drop_table
                      PROPERTIES LABELS "multibody;long")
-# The massive preset against exact ropes, energy and the heavy string's static capstan.
-lp_test(test_reduced_massive)
-add_test(NAME reduced.massive_analytic COMMAND test_reduced_massive cvode)
-add_test(NAME reduced.massive_analytic_arkode_dp COMMAND test_reduced_massive arkode-dp)
-
 # Bad input: exit 2, a message naming file, line and key, and no output file.
 set(LP $<TARGET_FILE:lp>)
 function(lp_cli_case name rc pattern)
@@ -56,6 +35,8 @@ function(lp_bad_ini name pattern ini)
   lp_cli_case(${name} 2 ${pattern} --ini ${ini} --absent t.csv --
               reduced --scenario s.ini --out t.csv)
 endfunction()
+# The reduced model's own tests (tests/reduced/CMakeLists.txt).
+add_subdirectory(reduced)
 lp_bad_ini(input.unknown_section "s.ini:3: \\[bogus\\] x: unknown section \\[bogus\\]" "[rod]\\n[bogus]\\nx = 1")
 lp_bad_ini(input.unknown_key "s.ini:3: \\[rod\\] foo: unknown key" "[rod]\\nradius = 0.003\\nfoo = 1")
 lp_bad_ini(input.malformed_number "s.ini:2: \\[rod\\] mu: 'abc' is not a number" "[rod]\\nmu = abc")

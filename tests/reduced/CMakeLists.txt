@@ -1,0 +1,63 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The reduced model's tests: physics against exact results, the published
+# script's Octave run, SciPy's starting step, and the presets against each
+# other. The fixtures stay in tests/fixtures; test_util.h and rope_exact.h in tests/.
+set(LP_TESTS_DIR ${PROJECT_SOURCE_DIR}/tests)
+set(LP_FIXTURES ${LP_TESTS_DIR}/fixtures)
+function(lp_reduced_test name)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE lp_compare lp_reduced lp_core)
+  target_include_directories(${name} PRIVATE ${LP_TESTS_DIR})
+endfunction()
+
+lp_reduced_test(test_reduced_script)
+add_test(NAME reduced.script_vs_octave COMMAND test_reduced_script
+         ${LP_FIXTURES}/paper_code_octave.csv)
+lp_reduced_test(test_initial_step)
+add_test(NAME reduced.initial_step_vs_scipy COMMAND test_initial_step
+         ${LP_FIXTURES}/initial_step_scipy.csv)
+lp_reduced_test(test_reduced_analytic)
+add_test(NAME reduced.analytic_limits COMMAND test_reduced_analytic cvode)
+add_test(NAME reduced.analytic_limits_arkode_dp COMMAND test_reduced_analytic arkode-dp)
+lp_reduced_test(test_reduced_hypotheses)
+add_test(NAME reduced.hypotheses COMMAND test_reduced_hypotheses cvode)
+add_test(NAME reduced.hypotheses_arkode_dp COMMAND test_reduced_hypotheses arkode-dp)
+# CVODES' forward sensitivities, with the jump conditions at events, against
+# central differences of the model at tight tolerances (1e-4 relative).
+lp_reduced_test(test_reduced_sensitivity)
+add_test(NAME reduced.sensitivity_vs_finite_differences COMMAND test_reduced_sensitivity)
+# The massive preset against exact ropes, energy and the heavy string's static capstan.
+lp_reduced_test(test_reduced_massive)
+add_test(NAME reduced.massive_analytic COMMAND test_reduced_massive cvode)
+add_test(NAME reduced.massive_analytic_arkode_dp COMMAND test_reduced_massive arkode-dp)
+# The links preset: K = 1 against massive, energy at mu = 0, the rope's cosh,
+# the heavy string's static capstan, convergence in K (test_reduced_links.c).
+lp_reduced_test(test_reduced_links)
+foreach(case massive_at_one_link energy rope static_capstan sensitivities_refused)
+  add_test(NAME reduced.links_${case} COMMAND test_reduced_links ${case})
+endforeach()
+add_test(NAME reduced.links_energy_bdf COMMAND test_reduced_links energy cvode-bdf)
+add_test(NAME reduced.links_convergence_in_k COMMAND test_reduced_links convergence)
+set_tests_properties(reduced.links_convergence_in_k PROPERTIES TIMEOUT 600)
+
+# The links preset's bad input: exit 2 naming the file or argument and the key.
+set(LP $<TARGET_FILE:lp>)
+function(lp_links_case name rc pattern)
+  add_test(NAME ${name} COMMAND ${LP_TESTS_DIR}/cli_case.sh ${LP} ${rc} ${pattern} ${ARGN})
+endfunction()
+lp_links_case(input.links_zero 2 "--set reduced.links \\(argument 5\\): links must be an integer from 1 to 64 \\(got 0\\)"
+              --absent t.csv -- reduced --preset links --set reduced.links=0 --out t.csv)
+lp_links_case(input.links_too_many 2 "--set reduced.links \\(argument 5\\): links must be an integer from 1 to 64 \\(got 1000000\\)"
+              --absent t.csv -- reduced --preset links --set reduced.links=1000000 --out t.csv)
+lp_links_case(input.links_not_a_count 2 "--set reduced.links \\(argument 5\\): '8.5' is not an integer"
+              --absent t.csv -- reduced --preset links --set reduced.links=8.5 --out t.csv)
+lp_links_case(input.links_file_line 2 "s.ini:3: \\[reduced\\] links: links must be an integer from 1 to 64 \\(got -3\\)"
+              --ini "[reduced]\\npreset = links\\nlinks = -3" --absent t.csv -- reduced --scenario s.ini --out t.csv)
+lp_links_case(input.links_needs_preset 2 "--set reduced.links \\(argument 5\\): reduced.links is the links preset's. set reduced.preset = links \\(the preset is corrected\\)"
+              --absent t.csv -- reduced --preset corrected --set reduced.links=4 --out t.csv)
+lp_links_case(input.links_no_thick_wrap 2 "--set string.thick_wrap \\(argument 5\\): the links preset has no thick wrap"
+              --absent t.csv -- reduced --preset links --set string.thick_wrap=true --out t.csv)
+lp_links_case(input.links_no_sensitivities 2 "the links preset has none"
+              -- sensitivity --preset links --keys rod.mu)
+lp_links_case(input.links_runs 0 "reduced \\(links, arkode-dp\\)" --
+              reduced --preset links --set reduced.links=3 --set run.t_end=0.05 --out t.csv)
