@@ -101,7 +101,7 @@ static const lp_key_def keys[] = {
     {"reduced", "max_steps", LP_KEY_LONG, OFF(reduced.max_steps), NULL,
      "integrator step budget per output interval"},
     {"reduced", "links", LP_KEY_INT, OFF(reduced.links), NULL,
-     "preset links: K, the free string's rigid links (equal, sharing the free length), 1 to 64"},
+     "preset links: K, the free string's rigid links (nodes at (j / K)^2 of the free length), 1 to 64"},
     {"multibody", "segments", LP_KEY_INT, OFF(multibody.segments), NULL, "capsules in the string"},
     {"multibody", "chain", LP_KEY_ENUM, OFF(multibody.chain), mb_chain_names,
      "capsules (capsule bodies, ball joints) | beads (their mass at the joints, double-ball "
