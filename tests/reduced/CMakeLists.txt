@@ -61,3 +61,8 @@ lp_links_case(input.links_no_sensitivities 2 "the links preset has none"
               -- sensitivity --preset links --keys rod.mu)
 lp_links_case(input.links_runs 0 "reduced \\(links, arkode-dp\\)" --
               reduced --preset links --set reduced.links=3 --set run.t_end=0.05 --out t.csv)
+
+# The links' free string against the chain's nodes (scripts/links_shape.sh; not a test).
+add_executable(links_shape links_shape.c)
+target_link_libraries(links_shape PRIVATE lp_compare lp_reduced lp_core)
+target_include_directories(links_shape PRIVATE ${LP_TESTS_DIR})
