@@ -66,3 +66,6 @@ lp_links_case(input.links_runs 0 "reduced \\(links, arkode-dp\\)" --
 add_executable(links_shape links_shape.c)
 target_link_libraries(links_shape PRIVATE lp_compare lp_reduced lp_core)
 target_include_directories(links_shape PRIVATE ${LP_TESTS_DIR})
+# The links preset's cost against corrected's in one process (not a test).
+add_executable(links_bench links_bench.c)
+target_link_libraries(links_bench PRIVATE lp_reduced lp_core)
