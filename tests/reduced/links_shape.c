@@ -166,7 +166,7 @@ int main(int argc, char **argv) {
       if ((nodes.ncols - 1) / 2 > 2048 || chain_at(&nodes, sh.t[q], cx[q], cy[q], &n) != 0)
         continue;
       snprintf(labels[q], sizeof labels[q], "t = %.2f s", sh.t[q]);
-      series[ns++] = (lp_series){sh.x[q],   sh.y[q],          NULL, (size_t)p.links + 1,
+      series[ns++] = (lp_series){sh.x[q],   sh.y[q],        NULL,     (size_t)p.links + 1,
                                  labels[q], LP_SERIES_LINE, 1 + q % 9};
       series[ns++] = (lp_series){cx[q], cy[q], NULL, n, NULL, LP_SERIES_DASHED, 1 + q % 9};
     }
