@@ -77,7 +77,7 @@ for x, y, e, fixed in missed:
 print("\nThe chain is not converged in N there: from N = 250 to 500 its drop moves by the")
 print("amount in the table, the same sign as links' difference and of its size. The links")
 print("preset's own limit in K (Richardson from K = 16, 32: 0.08847 m at Ms/m 3.16, M/m 5;")
-print("0.01441 m at 10, 5) lies within 0.6% and 0.8% of the chain at N = 500 there.\n")
+print("0.01441 m at 10, 5) lies within 0.5% and 0.8% of the chain at N = 500 there.\n")
 
 print("## Off the map\n")
 print("Points between and beyond the map's rows and columns, chosen after the default (K, the")
@@ -88,11 +88,20 @@ off = {}
 for line in open(off_txt):
     x, r, p, d = line.split()
     off.setdefault(key(x, r), {})[p] = float(d)
+finer = []
 for row in csv.DictReader(open(off_csv)):
     k = key(row["string.mass_ratio"], row["bobs.mass_ratio"])
     if k not in off:
+        continue
+    if row["segments"] != "250":
+        finer.append((k, int(row["segments"]), float(row["drop"])))
         continue
     c = float(row["drop"])
     o = off[k]
     print(f"| {k[0]:g} | {k[1]:g} | {c:.5f} | {o['links']:.5f} | {pct(o['links'], c):+.1f}% | "
           f"{pct(o['massive'], c):+.1f}% | {pct(o['corrected'], c):+.1f}% |")
+base = {key(r["string.mass_ratio"], r["bobs.mass_ratio"]): float(r["drop"])
+        for r in csv.DictReader(open(off_csv)) if r["segments"] == "250"}
+for k, n, d in finer:
+    print(f"\nAt Ms/m = {k[0]:g}, M/m = {k[1]:g} the chain at N = {n} gives {d:.5f} m "
+          f"({pct(d, base[k]):+.1f}% from N = 250): links is {pct(off[k]['links'], d):+.1f}% of it.")
