@@ -50,6 +50,7 @@ static void defaults_common(lp_scenario *sc) {
   rc->sw = (lp_reduced_switches){-1, -1, -1, -1, -1, -1};
   rc->wound_free_length = 1e-3;
   rc->max_steps = 500000;
+  rc->links = 8; /* preset links: docs/reduced_links.md, "The default K" */
   lp_multibody_config *mb = &sc->multibody;
   mb->segments = 250;
   mb->chain = LP_MB_CHAIN_BEADS;

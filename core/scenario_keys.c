@@ -6,7 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char *const preset_names[] = {"paper-code", "paper", "corrected", "massive", NULL};
+static const char *const preset_names[] = {"paper-code", "paper",  "corrected",
+                                           "massive",    "links", NULL};
 static const char *const method_names[] = {"cvode", "cvode-bdf", "arkode-dp", NULL};
 static const char *const omega_names[] = {"constant", "theta_dot", NULL};
 static const char *const geometry_names[] = {"paper", "drape", NULL};
@@ -73,7 +74,7 @@ static const lp_key_def keys[] = {
      "drag coefficient of the string per unit length on the normal velocity, diameter 2 "
      "string.radius; 1.2: a cylinder in cross-flow at Re 1e2-1e4"},
     {"reduced", "preset", LP_KEY_ENUM, OFF(reduced.preset), preset_names,
-     "paper-code | paper | corrected | massive"},
+     "paper-code | paper | corrected | massive | links"},
     {"reduced", "omega", LP_KEY_DOUBLE, OFF(reduced.omega), NULL,
      "rad/s, constant omega of the script (omega_mode = constant)"},
     {"reduced", "rtol", LP_KEY_DOUBLE, OFF(reduced.rtol), NULL, "relative tolerance"},
@@ -98,6 +99,9 @@ static const lp_key_def keys[] = {
      "hold the heavy bob still (pendulum checks)"},
     {"reduced", "max_steps", LP_KEY_LONG, OFF(reduced.max_steps), NULL,
      "integrator step budget per output interval"},
+    {"reduced", "links", LP_KEY_INT, OFF(reduced.links), NULL,
+     "preset links: K, the free string's rigid links (nodes at (j / K)^2 of the free length), 1 "
+     "to 64"},
     {"multibody", "segments", LP_KEY_INT, OFF(multibody.segments), NULL, "capsules in the string"},
     {"multibody", "chain", LP_KEY_ENUM, OFF(multibody.chain), mb_chain_names,
      "capsules (capsule bodies, ball joints) | beads (their mass at the joints, double-ball "

@@ -46,7 +46,7 @@ static int masses_and_rod(checker *c) {
   const lp_reduced_config *rc = &sc->reduced;
   /* The massive preset's string carries itself: a bob may be absent (m = 0 is
    * a looping string with no light bob, M = 0 a bare rope). */
-  const int massive = rc->preset == LP_PRESET_MASSIVE;
+  const int massive = rc->preset == LP_PRESET_MASSIVE || rc->preset == LP_PRESET_LINKS;
   RULE(sc->light_mass > 0 || (massive && sc->light_mass == 0), "bobs", "m",
        "light bob mass must be %s 0 kg (got %g)%s", massive ? ">=" : ">", sc->light_mass,
        sc->light_mass == 0 ? "; m = 0, a string with no light bob, needs reduced.preset = massive"
@@ -106,6 +106,15 @@ static int reduced_settings(checker *c) {
        rc->wound_free_length);
   RULE(rc->max_steps >= 1, "reduced", "max_steps", "max_steps must be >= 1 (got %ld)",
        rc->max_steps);
+  RULE(rc->links >= 1 && rc->links <= 64, "reduced", "links",
+       "links must be an integer from 1 to 64 (got %d)", rc->links);
+  RULE(rc->preset == LP_PRESET_LINKS || !key_given(c, "reduced", "links"), "reduced", "links",
+       "reduced.links is the links preset's; set reduced.preset = links (the preset is %s)",
+       lp_preset_name(rc->preset));
+  RULE(c->b->for_multibody || rc->preset != LP_PRESET_LINKS || !sc->thick_wrap, "string",
+       "thick_wrap", "the links preset has no thick wrap (one layer of radius rod.radius)");
+  RULE(c->b->for_multibody || rc->preset != LP_PRESET_LINKS || !sc->air_drag, "air", "drag",
+       "the links preset has no air drag (the chain has it: lp multibody)");
   /* (the reduced model's rule: the chain has its own geometry) */
   RULE(c->b->for_multibody || !sc->thick_wrap || rc->sw.wrap_geometry == LP_GEOMETRY_DRAPE,
        "string", "thick_wrap",

@@ -5,13 +5,21 @@
 #define LP_REDUCED_MODEL_H
 
 #include "integrator.h"
-#include "reduced_physics.h"
+#include "reduced_params.h"
 #include "summary.h"
 #include "traj.h"
+
+/* Called at every trajectory row with the variant's whole state (n numbers:
+ * preset links has its links' angles there, which the trajectory's columns
+ * do not hold) and the heavy bob's mode; NULL: none. */
+typedef void (*lp_reduced_row_hook)(void *user, double t, const double *state, int n,
+                                    lp_heavy_mode mode);
 
 /* Reusable solver memory: one per thread in sweeps. */
 typedef struct lp_reduced_workspace {
   lp_integrator ig;
+  lp_reduced_row_hook on_row; /* set after lp_reduced_workspace_init, or left NULL */
+  void *row_user;
 } lp_reduced_workspace;
 
 int lp_reduced_workspace_init(lp_reduced_workspace *ws, lp_error *err);
@@ -24,7 +32,7 @@ extern const char *const lp_reduced_extra_columns[LP_REDUCED_NEXTRA];
 /* The mutable state of a run (the scenario stays fixed). */
 typedef struct lp_reduced_state {
   double t;
-  double s[LP_REDUCED_NSTATE];
+  double s[LP_REDUCED_MAXSTATE]; /* the variant's state (reduced_variant.h) */
   lp_heavy_mode mode;
 } lp_reduced_state;
 

@@ -196,6 +196,29 @@ CASES = [
     case("multibody.sim.blowup_exit3", 3, r"multibody model failed at t = 0\.[0-9]+ s: .*blew up",
          "multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1 --set multibody.auto_substep=false "
          "--out t.csv", absent="t.csv"),
+    # The links preset's bad input: exit 2 naming the file or argument and the key.
+    case("input.links_zero", 2,
+         r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 0\)",
+         "reduced --preset links --set reduced.links=0 --out t.csv", absent="t.csv"),
+    case("input.links_too_many", 2,
+         r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 1000000\)",
+         "reduced --preset links --set reduced.links=1000000 --out t.csv", absent="t.csv"),
+    case("input.links_not_a_count", 2, r"--set reduced.links \(argument 5\): '8.5' is not an integer",
+         "reduced --preset links --set reduced.links=8.5 --out t.csv", absent="t.csv"),
+    bad_ini("input.links_file_line",
+            r"s.ini:3: \[reduced\] links: links must be an integer from 1 to 64 \(got -3\)",
+            "[reduced]\npreset = links\nlinks = -3\n"),
+    case("input.links_needs_preset", 2,
+         r"--set reduced.links \(argument 5\): reduced.links is the links preset's; set "
+         r"reduced.preset = links \(the preset is corrected\)",
+         "reduced --preset corrected --set reduced.links=4 --out t.csv", absent="t.csv"),
+    case("input.links_no_thick_wrap", 2,
+         r"--set string.thick_wrap \(argument 5\): the links preset has no thick wrap",
+         "reduced --preset links --set string.thick_wrap=true --out t.csv", absent="t.csv"),
+    case("input.links_no_sensitivities", 2, "the links preset has none",
+         "sensitivity --preset links --keys rod.mu"),
+    case("input.links_runs", 0, r"reduced \(links, arkode-dp\)",
+         "reduced --preset links --set reduced.links=3 --set run.t_end=0.05 --out t.csv"),
 ]
 
 
