@@ -74,7 +74,7 @@ set(lp_data_files
     tests/fixtures/fit_tracker_one_track.csv bench/bench_scipy.py bench/bench_octave.m)
 set(lp_data_copies)
 foreach(f ${lp_data_files})
-  # tests/fixtures/X ships as examples/X: data for a first fit and for lp bench fit
+  # the fit fixtures ship under examples/: data for a first fit and for lp bench fit
   string(REGEX REPLACE "^tests/fixtures/" "examples/" dest ${f})
   add_custom_command(OUTPUT ${lp_data_build}/${dest} DEPENDS ${PROJECT_SOURCE_DIR}/${f}
                      COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/${f} ${lp_data_build}/${dest})

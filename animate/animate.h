@@ -22,7 +22,7 @@
 #define LP_ANIM_MAX_RUNS 2
 
 typedef struct lp_anim_run {
-  const lp_traj *traj;  /* DESIGN.md's columns */
+  const lp_traj *traj;  /* docs/design.md's columns */
   const lp_traj *nodes; /* t, x_0, y_0 .. x_N, y_N (node 0 the heavy bob), or NULL */
   char label[64];
 } lp_anim_run;

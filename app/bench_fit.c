@@ -59,7 +59,6 @@ static timing time_fit(const char *file, lp_model_kind model, const char *const 
       break;
     lp_fit_options fo;
     lp_fit_options_default(&fo, model);
-    fo.quiet = 1;
     fo.starts = starts;
     double theta0[LP_FIT_MAX_PARAMS];
     for (int j = 0; j < fm.np; j++)

@@ -15,13 +15,19 @@ int lp_cli_report(const lp_error *err) {
   return err->code;
 }
 
-static void draw(void *user, size_t done, size_t total, size_t failed, double elapsed, double eta) {
+static void draw(void *user, size_t done, size_t total, size_t failed, double elapsed, double eta,
+                 const char *note) {
   lp_cli_progress *p = user;
   p->shown = 1;
-  fprintf(stderr, "\r%s: %zu/%zu %s, %zu failed, %.1f s elapsed", p->what, done, total, p->unit,
-          failed, elapsed);
+  if (total == 0) /* a job of unknown size: the time it has taken */
+    fprintf(stderr, "\r%s: %.1f s elapsed", p->what, elapsed);
+  else
+    fprintf(stderr, "\r%s: %zu/%zu %s, %zu failed, %.1f s elapsed", p->what, done, total, p->unit,
+            failed, elapsed);
   if (eta >= 0)
     fprintf(stderr, ", ETA %.1f s", eta);
+  if (note)
+    fprintf(stderr, "; %s", note);
   fputs("   ", stderr);
 }
 

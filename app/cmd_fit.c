@@ -64,11 +64,14 @@ int lp_cli_cmd_fit(void *opts, lp_error *err) {
   lp_fit_options_default(&fo, fm->model);
   if (o->starts > 0)
     fo.starts = (int)o->starts;
-  fo.quiet = o->quiet;
+  lp_cli_progress progress;
+  fo.progress = lp_cli_progress_start(&progress, "lp fit", "starts", o->quiet);
   double theta0[LP_FIT_MAX_PARAMS];
   for (int j = 0; rc == LP_OK && j < fm->np; j++)
     theta0[j] = fm->par[j].key ? lp_key_get_number(&fm->base, fm->par[j].key) : 0.0;
-  if (rc == LP_OK && lp_fit_run(fm, theta0, &fo, res, err) == LP_OK) {
+  int fitted = rc == LP_OK && lp_fit_run(fm, theta0, &fo, res, err) == LP_OK;
+  lp_cli_progress_end(&progress);
+  if (fitted) {
     char variant[700];
     snprintf(variant, sizeof variant, "%s, scenario %s",
              fm->model == LP_MODEL_REDUCED ? lp_preset_name(fm->base.reduced.preset) : "ODE chain",

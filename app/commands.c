@@ -419,6 +419,7 @@ static const lp_opt study_options[] = {
      .kind = LP_OPT_FLAG,
      .help = "go on with interrupted sweeps (or rewrite the figures from finished ones)",
      .at = AT(resume)},
+    {.name = "--quiet", .kind = LP_OPT_FLAG, .help = "no progress line", .at = AT(quiet)},
 };
 
 const lp_command lp_cmd_study = {
@@ -928,6 +929,7 @@ static const lp_opt bench_options[] = {
      .kind = LP_OPT_FLAG,
      .help = "fewer runs and repeats (a smoke test; the figures are noisy)",
      .at = AT(quick)},
+    {.name = "--quiet", .kind = LP_OPT_FLAG, .help = "no progress line", .at = AT(quiet)},
 };
 
 static void bench_init(void *o) { ((bench_opts *)o)->out_dir = "results/bench"; }

@@ -105,7 +105,7 @@ typedef struct bench_opts {
   const char *names[1];
   int nnames;
   const char *out_dir;
-  int quick;
+  int quick, quiet;
 } bench_opts;
 
 /* --model of lp sweep and lp study experiment: reduced, multibody or both. */

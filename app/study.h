@@ -11,7 +11,7 @@ typedef struct study_opts {
   int nnames;
   const char *out_dir;
   long threads; /* 0: all cores */
-  int resume;
+  int resume, quiet;
   lp_scenario_request req; /* --set only */
 } study_opts;
 

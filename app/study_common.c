@@ -21,6 +21,7 @@ int lp_study_sweep(const study_opts *o, const char *out, const char *preset, int
   job->shard_k = job->shard_n = 1;
   job->threads = o->threads;
   job->resume = o->resume;
+  job->quiet = o->quiet;
   int rc = lp_cli_sweep_run(job, err);
   free(job);
   return rc;

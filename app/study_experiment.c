@@ -231,7 +231,6 @@ static void fit_hypotheses(study_run *c) {
       rc = lp_fit_model_prepare(&c->fm[h], &e);
     lp_fit_options fo;
     lp_fit_options_default(&fo, hy->model);
-    fo.quiet = 1;
     double theta0[LP_FIT_MAX_PARAMS];
     for (int j = 0; j < c->fm[h].np; j++)
       theta0[j] = lp_key_get_number(&c->fm[h].base, c->fm[h].par[j].key);
@@ -403,7 +402,6 @@ static void row_frictions(study_run *c, FILE *md) {
         rc = lp_fit_model_prepare(&rm, &e);
       lp_fit_options fo;
       lp_fit_options_default(&fo, LP_MODEL_REDUCED);
-      fo.quiet = 1;
       double theta0 = 0.257;
       static lp_fit_result rr;
       if (rc == LP_OK)

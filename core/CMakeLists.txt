@@ -1,6 +1,6 @@
 add_library(lp_core STATIC lp_error.c scenario_keys.c scenario_defaults.c
                            scenario_builder.c scenario_rules.c scenario_request.c paths.c
-                           data_dir.c traj.c atomic_file.c summary.c csv_out.c csv_in.c
+                           data_dir.c text_file.c traj.c atomic_file.c summary.c csv_out.c csv_in.c
                            drag.c thick_wrap.c)
 target_include_directories(lp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -5,6 +5,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+
+#include "text_file.h"
 
 typedef struct reader {
   lp_csv_table *t;
@@ -95,12 +98,11 @@ static void on_row(int c, void *data) {
 
 int lp_csv_table_read(lp_csv_table *t, const char *path, int missing_ok, lp_error *err) {
   memset(t, 0, sizeof *t);
-  FILE *fp = fopen(path, "rb");
-  if (!fp) {
-    if (missing_ok && errno == ENOENT)
-      return LP_OK;
-    return lp_fail(err, LP_BAD_INPUT, "%s: cannot read: %s", path, strerror(errno));
-  }
+  if (missing_ok && access(path, F_OK) != 0 && errno == ENOENT)
+    return LP_OK;
+  FILE *fp = lp_text_open(path, err);
+  if (!fp)
+    return err->code;
   struct csv_parser p;
   if (csv_init(&p, CSV_STRICT | CSV_STRICT_FINI) != 0) {
     fclose(fp);
@@ -108,9 +110,10 @@ int lp_csv_table_read(lp_csv_table *t, const char *path, int missing_ok, lp_erro
   }
   reader r = {t, path, err, 1, 0, 0, NULL, 0};
   char buf[65536];
-  size_t n;
+  size_t n, text_line = 1;
   while (!err->code && (n = fread(buf, 1, sizeof buf, fp)) > 0)
-    if (csv_parse(&p, buf, n, on_field, on_row, &r) != n)
+    if (lp_text_check(path, buf, n, &text_line, err) == LP_OK &&
+        csv_parse(&p, buf, n, on_field, on_row, &r) != n)
       lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed CSV: %s", path, r.line,
               csv_strerror(csv_error(&p)));
   if (!err->code && csv_fini(&p, on_field, on_row, &r) != 0)
@@ -201,9 +204,9 @@ static int blank(unsigned char c) { return c == ' ' || c == '\t'; }
 
 int lp_csv_records_read(lp_csv_records *out, const char *path, unsigned char delim, lp_error *err) {
   memset(out, 0, sizeof *out);
-  FILE *fp = fopen(path, "rb");
+  FILE *fp = lp_text_open(path, err);
   if (!fp)
-    return lp_fail(err, LP_BAD_INPUT, "%s: cannot read: %s", path, strerror(errno));
+    return err->code;
   struct csv_parser p;
   if (csv_init(&p, CSV_STRICT | CSV_STRICT_FINI) != 0) {
     fclose(fp);
@@ -218,6 +221,9 @@ int lp_csv_records_read(lp_csv_records *out, const char *path, unsigned char del
   /* One line at a time, so that each record is tagged with the line it ends on. */
   while (!err->code && (len = getline(&line, &cap, fp)) > 0) {
     r.line++;
+    size_t text_line = r.line;
+    if (lp_text_check(path, line, (size_t)len, &text_line, err) != LP_OK)
+      break;
     if (csv_parse(&p, line, (size_t)len, record_field, record_end, &r) != (size_t)len)
       lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed line: %s", path, r.line,
               csv_strerror(csv_error(&p)));

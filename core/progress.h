@@ -9,10 +9,11 @@
 
 typedef struct lp_progress {
   /* done of total units finished (failed of them failed), elapsed seconds
-   * since the job began, eta the seconds still to go (< 0: unknown). Called
-   * at most about twice a second, and once when done reaches total. May be
-   * NULL. */
-  void (*report)(void *user, size_t done, size_t total, size_t failed, double elapsed, double eta);
+   * since the job began, eta the seconds still to go (< 0: unknown), note
+   * what the current unit is doing (NULL: nothing to say). Called at most
+   * about twice a second, and once when done reaches total. May be NULL. */
+  void (*report)(void *user, size_t done, size_t total, size_t failed, double elapsed, double eta,
+                 const char *note);
   void *user;
 } lp_progress;
 

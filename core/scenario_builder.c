@@ -11,6 +11,8 @@
 #include <string.h>
 #include <strings.h>
 
+#include "text_file.h"
+
 void lp_builder_init(lp_scenario_builder *b, lp_base base) {
   memset(b, 0, sizeof *b);
   if (base == LP_BASE_EXPERIMENT)
@@ -136,12 +138,26 @@ typedef struct file_reader {
   const char *path;
 } file_reader;
 
+/* fgets, refusing a NUL byte (a UTF-16 file without its mark, a binary). */
 static char *read_line(char *str, int num, void *stream) {
   file_reader *r = stream;
-  char *s = fgets(str, num, r->fp);
-  if (s)
-    r->line++;
-  return s;
+  int n = 0, c = 0;
+  while (n < num - 1 && (c = getc(r->fp)) != EOF) {
+    if (c == '\0') {
+      lp_fail(r->err, LP_BAD_INPUT,
+              "%s:%d: a NUL byte: not a text file (UTF-16 without its byte-order mark?)", r->path,
+              r->line + 1);
+      return NULL;
+    }
+    str[n++] = (char)c;
+    if (c == '\n')
+      break;
+  }
+  if (n == 0)
+    return NULL;
+  str[n] = '\0';
+  r->line++;
+  return str;
 }
 
 static int on_ini_key(void *user, const char *section, const char *name, const char *value) {
@@ -155,9 +171,13 @@ static int on_ini_key(void *user, const char *section, const char *name, const c
 }
 
 int lp_builder_load_file(lp_scenario_builder *b, const char *path, lp_error *err) {
-  FILE *fp = fopen(path, "r");
-  if (!fp)
+  lp_error open_err;
+  lp_error_clear(&open_err);
+  FILE *fp = lp_text_open(path, &open_err);
+  if (!fp && strstr(open_err.msg, "cannot read"))
     return lp_fail(err, LP_BAD_INPUT, "%s: cannot read scenario file", path);
+  if (!fp)
+    return lp_fail(err, LP_BAD_INPUT, "%s", open_err.msg);
   snprintf(b->file, sizeof b->file, "%s", path);
   file_reader r = {fp, 0, b, err, path};
   int rc = ini_parse_stream(read_line, &r, on_ini_key, &r);

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char *const preset_names[] = {"paper-code", "paper",  "corrected",
+static const char *const preset_names[] = {"paper-code", "paper", "corrected",
                                            "massive",    "links", NULL};
 static const char *const method_names[] = {"cvode", "cvode-bdf", "arkode-dp", NULL};
 static const char *const omega_names[] = {"constant", "theta_dot", NULL};

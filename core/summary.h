@@ -1,4 +1,4 @@
-/* What a run found, in the terms both models share: the events DESIGN.md names
+/* What a run found, in the terms both models share: the events docs/design.md names
  * (arrest, final drop, maximum wrap, free length reaching zero) and the cost. */
 #ifndef LP_SUMMARY_H
 #define LP_SUMMARY_H

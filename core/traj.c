@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "atomic_file.h"
+#include "text_file.h"
 
 const char *const lp_required_columns[LP_NREQUIRED] = {
     "t",     "heavy_y",   "heavy_vy",    "light_x",    "light_y",
@@ -225,9 +226,9 @@ int lp_traj_read_csv(lp_traj *tr, const char *path, lp_error *err) {
 int lp_table_read_csv(lp_traj *tr, const char *path, const char *const *required, size_t nrequired,
                       const char *increasing, lp_error *err) {
   memset(tr, 0, sizeof *tr);
-  FILE *fp = fopen(path, "rb");
+  FILE *fp = lp_text_open(path, err);
   if (!fp)
-    return lp_fail(err, LP_BAD_INPUT, "%s: cannot read: %s", path, strerror(errno));
+    return err->code;
   struct csv_parser p;
   if (csv_init(&p, CSV_STRICT | CSV_APPEND_NULL | CSV_STRICT_FINI) != 0) {
     fclose(fp);
@@ -235,9 +236,10 @@ int lp_table_read_csv(lp_traj *tr, const char *path, const char *const *required
   }
   reader rd = {tr, path, err, required, nrequired, increasing, 1, 0, NULL, 0};
   char buf[65536];
-  size_t n;
+  size_t n, text_line = 1;
   while (err->code == LP_OK && (n = fread(buf, 1, sizeof buf, fp)) > 0) {
-    if (csv_parse(&p, buf, n, on_field, on_row, &rd) != n)
+    if (lp_text_check(path, buf, n, &text_line, err) == LP_OK &&
+        csv_parse(&p, buf, n, on_field, on_row, &rd) != n)
       lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed CSV: %s", path, rd.line,
               csv_strerror(csv_error(&p)));
   }

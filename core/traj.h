@@ -1,5 +1,5 @@
 /* A trajectory table: named columns of doubles, one row per output time, as
- * DESIGN.md's trajectory CSV holds it. Both models fill one; lp compare reads
+ * docs/design.md's trajectory CSV holds it. Both models fill one; lp compare reads
  * two back. */
 #ifndef LP_TRAJ_H
 #define LP_TRAJ_H

@@ -11,6 +11,7 @@
 #include <strings.h>
 
 #include "csv_in.h"
+#include "text_file.h"
 #include "traj.h"
 
 int lp_data_add(lp_dataset *ds, const lp_datum *d, lp_error *err) {
@@ -81,21 +82,28 @@ int lp_data_check_tracks(const lp_data_options *opt, lp_error *err) {
 
 /* The first non-empty lines, raw (for telling the kinds apart). */
 static int first_lines(const char *path, char lines[PEEK_LINES][PEEK_LEN], lp_error *err) {
-  FILE *fp = fopen(path, "rb");
+  FILE *fp = lp_text_open(path, err);
   if (!fp)
-    return lp_fail(err, LP_BAD_INPUT, "%s: cannot read: %s", path, strerror(errno));
+    return err->code;
   for (int k = 0; k < PEEK_LINES; k++)
     lines[k][0] = '\0';
   int k = 0;
-  char buf[PEEK_LEN];
-  while (k < PEEK_LINES && fgets(buf, sizeof buf, fp)) {
+  char *buf = NULL;
+  size_t cap = 0, line = 1;
+  ssize_t n;
+  while (k < PEEK_LINES && (n = getline(&buf, &cap, fp)) > 0) {
+    if (lp_text_check(path, buf, (size_t)n, &line, err) != LP_OK)
+      break;
     size_t len = strcspn(buf, "\r\n");
+    if (len >= PEEK_LEN)
+      len = PEEK_LEN - 1;
     buf[len] = '\0';
     if (len > 0)
       memcpy(lines[k++], buf, len + 1);
   }
+  free(buf);
   fclose(fp);
-  return LP_OK;
+  return err->code;
 }
 
 /* The delimiter of a Tracker header line "t<d>x<d>y...": the character after t. */

@@ -21,7 +21,7 @@ void lp_fit_options_default(lp_fit_options *o, lp_model_kind model) {
   /* 0.1 in chi2 moves a parameter by a third of its error: below that a
    * chain fit chases the chain's discretisation noise */
   o->chi2_tol = model == LP_MODEL_REDUCED ? 1e-8 : 0.1;
-  o->quiet = 0;
+  o->progress = NULL;
 }
 
 /* MINUIT's bounded parameter: theta = lo + (hi - lo) (1 + sin u) / 2. */
@@ -39,8 +39,9 @@ typedef struct fit_ctx {
   const double *sigma; /* per datum, 1 where estimated */
   double *values, *J;  /* scratch: n, n x np */
   lp_error err;        /* the first failure inside GSL's callbacks */
-  int quiet;
-  int start;
+  const lp_progress *progress;
+  int start, nstarts;
+  double t0;
   int iterating;     /* past the start: a trial step whose run fails is rejected */
   long failed_steps; /* trial steps rejected so */
 } fit_ctx;
@@ -97,14 +98,22 @@ static int jacobian(const gsl_vector *u, void *params, gsl_matrix *Ju) {
   return GSL_SUCCESS;
 }
 
+static double now_seconds(void);
+
+/* Starts done, and where the current one is (w NULL: a start has ended). */
 static void progress(const size_t iter, void *params, const gsl_multifit_nlinear_workspace *w) {
   fit_ctx *c = params;
-  if (c->quiet)
+  if (!c->progress || !c->progress->report)
     return;
-  gsl_vector *f = gsl_multifit_nlinear_residual(w);
-  double chi2;
-  gsl_blas_ddot(f, f, &chi2);
-  fprintf(stderr, "\rlp fit: start %d, iteration %zu, chi2 %.6g   ", c->start + 1, iter, chi2);
+  char note[128] = "";
+  if (w) {
+    gsl_vector *f = gsl_multifit_nlinear_residual(w);
+    double chi2;
+    gsl_blas_ddot(f, f, &chi2);
+    snprintf(note, sizeof note, "start %d, iteration %zu, chi2 %.6g", c->start + 1, iter, chi2);
+  }
+  c->progress->report(c->progress->user, (size_t)c->start + (w ? 0 : 1), (size_t)c->nstarts, 0,
+                      now_seconds() - c->t0, -1, w ? note : NULL);
 }
 
 /* Halton's low-discrepancy sequence: point k (k >= 1) in base b. */
@@ -199,8 +208,10 @@ int lp_fit_run(lp_fit_model *fm, const double *theta0, const lp_fit_options *opt
                malloc(n * sizeof(double)),
                malloc(n * (size_t)np * sizeof(double)),
                {0, ""},
-               opt->quiet,
+               opt->progress,
                0,
+               opt->starts,
+               now_seconds(),
                0,
                0};
   if (!sigma || !res->model || !res->residual || !c.values || !c.J) {
@@ -263,9 +274,8 @@ int lp_fit_run(lp_fit_model *fm, const double *theta0, const lp_fit_options *opt
       if (it + 1 == opt->max_iter)
         st->status = GSL_EMAXITER;
     }
-    if (!opt->quiet)
-      fputc('\n', stderr);
     res->nstarts = s + 1;
+    progress(0, &c, NULL);
     st->iterations = (int)gsl_multifit_nlinear_niter(w);
     st->converged = st->status == GSL_SUCCESS;
     if (st->status == GSL_EBADFUNC ||

@@ -12,6 +12,7 @@
 #define LP_FIT_H
 
 #include "fit_model.h"
+#include "progress.h"
 
 #define LP_FIT_MAX_STARTS 64
 
@@ -21,7 +22,7 @@ typedef struct lp_fit_options {
   double xtol, gtol; /* GSL's step and gradient tests */
   double chi2_tol;   /* also converged when an accepted step lowers chi2 by less than this
                         (times chi2/dof when the residuals set sigma): the chain's noise floor */
-  int quiet;         /* no progress lines on stderr */
+  const lp_progress *progress; /* starts done, the current start's iteration; NULL: none */
 } lp_fit_options;
 
 typedef struct lp_fit_start {

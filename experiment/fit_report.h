@@ -1,4 +1,4 @@
-/* What lp fit reports: the one-screen summary, the JSON document (DESIGN.md's
+/* What lp fit reports: the one-screen summary, the JSON document (docs/design.md's
  * fit --json fields and more) and the figure of the data against the fitted
  * model. */
 #ifndef LP_FIT_REPORT_H

@@ -85,7 +85,7 @@ static void run_all(lp_uncertainty *u, int threads, const lp_progress *progress)
         if (progress && progress->report && (t - shown > 0.5 || done == u->nsamples)) {
           shown = t;
           progress->report(progress->user, done, u->nsamples, failed, t,
-                           t / (double)done * (double)(u->nsamples - done));
+                           t / (double)done * (double)(u->nsamples - done), NULL);
         }
       }
     }

@@ -13,7 +13,7 @@
  *   mb_thick_wrap.c  string.thick_wrap: each turn wound on the last (the
  *                 joints' layers and the rod's cylinder per layer)
  *   multibody_model.c  the run: output rows, events, summary
- * Frame (DESIGN.md): rod along z through the origin, x towards the light bob's
+ * Frame (docs/design.md): rod along z through the origin, x towards the light bob's
  * release side, y up. The chain is numbered from the heavy bob: joint 0 joins
  * the heavy bob to segment 0, joint k joins segment k-1 to segment k, joint n
  * joins segment n-1 to the light bob. */

@@ -1,4 +1,4 @@
-/* Observables in DESIGN.md's terms, read from the chain's state. */
+/* Observables in docs/design.md's terms, read from the chain's state. */
 #include <math.h>
 #include <stdlib.h>
 

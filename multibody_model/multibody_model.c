@@ -1,4 +1,4 @@
-/* The multibody run: steps the chain at a fixed dt, writes DESIGN.md's rows at
+/* The multibody run: steps the chain at a fixed dt, writes docs/design.md's rows at
  * output_dt, detects the heavy bob's arrest, fills the summary. */
 #include "multibody_model.h"
 

@@ -8,7 +8,7 @@
 #include "summary.h"
 #include "traj.h"
 
-/* Sets up the trajectory's columns: DESIGN.md's, then the multibody extras. */
+/* Sets up the trajectory's columns: docs/design.md's, then the multibody extras. */
 int lp_multibody_traj_init(lp_traj *traj, lp_error *err);
 
 /* Runs the scenario. traj may be NULL (summary only). Returns 0, 2 for a

@@ -242,7 +242,7 @@ static void progress(sweep_run *s) {
   s->last_shown = t;
   double eta = t / (double)s->ran * (double)(s->todo - s->ran);
   s->progress->report(s->progress->user, s->ran + (s->sh.count - s->todo), s->sh.count,
-                      s->ran_failed, t, eta);
+                      s->ran_failed, t, eta, NULL);
 }
 
 /* One thread: takes the next point within the window, runs it, journals it

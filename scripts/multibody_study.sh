@@ -3,7 +3,7 @@
 # analytic cases, segment length against the rod radius, the time step and
 # the rotary-inertia regularisation, convergence of the looping run, the
 # looping runs at the report's four mass ratios, and the cost per step.
-# Writes results/multibody/study_tables.md (and the raw rows beside it).
+# Writes a study_SECTION.md per section into results/multibody/ (and the raw rows beside them).
 #   scripts/multibody_study.sh [BUILD_DIR] [section...]
 # Sections: candidates seglen timestep converge looping cost defaults mode3d
 # (all by default). One simulation at a time (one core); the whole study takes about

@@ -43,6 +43,20 @@ foreach(name ${cli_cases})
     set_tests_properties(${name} PROPERTIES LABELS multibody)
   endif()
 endforeach()
+# Every file the README, the docs or a comment names exists; every Markdown link resolves.
+add_test(NAME docs.paths COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths.py
+                                 ${PROJECT_SOURCE_DIR})
+# Files as they arrive: a UTF-8 byte-order mark read past by every reader, a
+# Windows-style Tracker export fitted as the original, UTF-16 and NUL bytes refused.
+foreach(case scenario trajectory tracker drop_table utf16 nul)
+  add_test(NAME input.text_${case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/text_files.py
+                                           ${LP} ${PROJECT_SOURCE_DIR} ${case})
+endforeach()
+# Progress lines only on a terminal: none with stderr to a file, none with --quiet.
+foreach(case fit uncertainty sweep study bench)
+  add_test(NAME output.progress_${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_cases.sh ${LP}
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${case})
+endforeach()
 # liblp exports exactly what include/lp/lp.h declares.
 add_test(NAME api.exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/api_exports.sh $<TARGET_FILE:liblp>
                                   ${PROJECT_SOURCE_DIR}/include/lp/lp.h)

@@ -181,7 +181,6 @@ static int fit_once(const fit_case *fc, const char *path, double *value, double 
   }
   lp_fit_options o;
   lp_fit_options_default(&o, fc->model);
-  o.quiet = getenv("LP_FIT_PROGRESS") == NULL;
   o.starts = fc->model == LP_MODEL_MULTIBODY ? 1 : 2; /* the recovery is under test, not the
                                                           global search */
   static lp_fit_result res;

@@ -4,7 +4,7 @@
  * compare two trajectories, run a parameter sweep.
  *
  * Conventions (the CLI's, see README.md):
- * - SI units; the trajectory columns are DESIGN.md's (t, heavy_y, heavy_vy,
+ * - SI units; the trajectory columns are docs/design.md's (t, heavy_y, heavy_vy,
  *   light_x, light_y, theta, theta_dot, free_length, wrap_angle,
  *   tension_heavy, then the model's extras).
  * - Every call that can fail takes an lp_status (may be NULL) and returns

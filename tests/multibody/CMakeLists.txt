@@ -79,7 +79,7 @@ set(LP $<TARGET_FILE:lp>)
 # above the string's zig-zag stability limit (see results/multibody/), with
 # the auto-substepping that would otherwise rescue it off.
 
-# The CLI writes DESIGN.md's columns, then the extras, and runs cheaply at small N.
+# The CLI writes docs/design.md's columns, then the extras, and runs cheaply at small N.
 add_test(NAME multibody.cli_columns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_columns.sh ${LP})
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# lp multibody writes DESIGN.md's required columns in order, then its extras,
+# lp multibody writes docs/design.md's required columns in order, then its extras,
 # one row per output time, and a JSON summary.
 set -u
 lp=$1
