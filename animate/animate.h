@@ -17,6 +17,7 @@
 
 #include "lp_error.h"
 #include "scenario.h"
+#include "scenario_request.h"
 #include "traj.h"
 
 #define LP_ANIM_MAX_RUNS 2
@@ -100,5 +101,28 @@ gdImagePtr lp_anim_render(const lp_anim *a, size_t k);
 int lp_anim_write_gif(const lp_anim *a, const char *path, lp_error *err);
 /* The frame nearest time t as a PNG, written atomically. */
 int lp_anim_write_png(const lp_anim *a, double t, const char *path, lp_error *err);
+
+/* lp animate as the CLI and liblp ask for it: the runs (their
+ * trajectories, and the chain's nodes where there are some), the scenario
+ * that gives the rod and the string they ran with (the report's experiment
+ * by default), and the options; NaN and 0 take the defaults. */
+typedef struct lp_anim_request {
+  lp_scenario_request scenario;
+  const lp_traj *traj[LP_ANIM_MAX_RUNS];
+  const lp_traj *nodes[LP_ANIM_MAX_RUNS]; /* NULL: a straight string from the rod */
+  const char *labels[LP_ANIM_MAX_RUNS]; /* NULL: "reduced" or "chain" from the columns, else name */
+  const char *names[LP_ANIM_MAX_RUNS];  /* where each trajectory came from */
+  int nruns;
+  double fps, slow;        /* frames per second, slow-motion factor; NaN: default */
+  double t_start, t_end;   /* s; NaN: the trajectories' span */
+  double still_time;       /* s, the still's time; NaN: the last frame */
+  int width, height;       /* px; 0: default */
+  const char *out, *still; /* the GIF, and a PNG still (or NULL) */
+} lp_anim_request;
+
+/* Sets every option to its default. */
+void lp_anim_request_init(lp_anim_request *rq);
+/* Lays out, draws and writes the GIF (and the still); anim holds the frames' layout. */
+int lp_anim_request_render(const lp_anim_request *rq, lp_anim *anim, lp_error *err);
 
 #endif

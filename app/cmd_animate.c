@@ -10,71 +10,37 @@
 #include "animate.h"
 #include "commands.h"
 
-/* A label from what the file holds: the models append their own columns. */
-static void default_label(const lp_traj *tr, const char *path, char *buf, size_t n) {
-  if (lp_traj_column(tr, "stuck") >= 0)
-    snprintf(buf, n, "reduced");
-  else if (lp_traj_column(tr, "stretch") >= 0)
-    snprintf(buf, n, "chain");
-  else {
-    const char *base = strrchr(path, '/');
-    snprintf(buf, n, "%s", base ? base + 1 : path);
-  }
-}
-
 int lp_cli_cmd_animate(void *opts, lp_error *err) {
   animate_opts *ao = opts;
   if (!ao->out)
     return lp_fail(err, LP_BAD_INPUT, "usage: lp animate %s", lp_cmd_animate.synopsis);
-  const int nfiles = ao->nfiles, nlabels = ao->nlabels;
-  const char *const *files = ao->files, *const *nodes_path = ao->nodes, *const *labels = ao->labels;
-  const char *out = ao->out, *still = ao->still;
-  const double fps = ao->fps, slow = ao->slow, t_start = ao->t_start, t_end = ao->t_end,
-               still_time = ao->still_time;
-  const int width = ao->width, height = ao->height;
-  lp_scenario sc;
-  char desc[512];
-  if (lp_scenario_build(&ao->req, LP_BASE_EXPERIMENT, &sc, desc, sizeof desc, err) != LP_OK)
-    return err->code;
-  lp_anim_options o;
-  lp_anim_options_default(&o, &sc);
-  if (!isnan(fps))
-    o.fps = fps;
-  if (!isnan(slow))
-    o.slow = slow;
-  if (width)
-    o.width = width, o.height = height;
-  o.t_start = t_start;
-  o.t_end = t_end;
-
+  lp_anim_request rq;
+  lp_anim_request_init(&rq);
+  rq.scenario = ao->req;
+  rq.fps = ao->fps, rq.slow = ao->slow, rq.t_start = ao->t_start, rq.t_end = ao->t_end;
+  rq.still_time = ao->still_time, rq.width = ao->width, rq.height = ao->height;
+  rq.out = ao->out, rq.still = ao->still;
   lp_traj tr[LP_ANIM_MAX_RUNS] = {{0}}, nd[LP_ANIM_MAX_RUNS] = {{0}};
-  lp_anim_run runs[LP_ANIM_MAX_RUNS];
-  memset(runs, 0, sizeof runs);
   static const char *const node_cols[] = {"t"};
   int rc = LP_OK;
-  for (int k = 0; k < nfiles && rc == LP_OK; k++) {
-    rc = lp_traj_read_csv(&tr[k], files[k], err);
-    if (rc == LP_OK && nodes_path[k])
-      rc = lp_table_read_csv(&nd[k], nodes_path[k], node_cols, 1, "t", err);
-    runs[k].traj = &tr[k];
-    runs[k].nodes = nodes_path[k] ? &nd[k] : NULL;
-    if (k < nlabels)
-      snprintf(runs[k].label, sizeof runs[k].label, "%s", labels[k]);
-    else
-      default_label(&tr[k], files[k], runs[k].label, sizeof runs[k].label);
+  for (int k = 0; k < ao->nfiles && rc == LP_OK; k++) {
+    rc = lp_traj_read_csv(&tr[k], ao->files[k], err);
+    if (rc == LP_OK && ao->nodes[k])
+      rc = lp_table_read_csv(&nd[k], ao->nodes[k], node_cols, 1, "t", err);
+    rq.traj[k] = &tr[k];
+    rq.nodes[k] = ao->nodes[k] ? &nd[k] : NULL;
+    rq.labels[k] = k < ao->nlabels ? ao->labels[k] : NULL;
+    rq.names[k] = ao->files[k];
+    rq.nruns = k + 1;
   }
   static lp_anim anim;
   if (rc == LP_OK)
-    rc = lp_anim_prepare(&anim, runs, (size_t)nfiles, &o, err);
-  if (rc == LP_OK)
-    rc = lp_anim_write_gif(&anim, out, err);
-  if (rc == LP_OK && still)
-    rc = lp_anim_write_png(&anim, isnan(still_time) ? INFINITY : still_time, still, err);
+    rc = lp_anim_request_render(&rq, &anim, err);
   if (rc == LP_OK)
     printf("wrote %s: %zu frames of %dx%d px, t = %g .. %g s at %g frames/s, %gx slow motion%s%s\n",
-           out, anim.nframes, o.width, o.height, anim.t0,
-           lp_anim_frame_time(&anim, anim.nframes - 1), o.fps, o.slow, still ? "; " : "",
-           still ? still : "");
+           rq.out, anim.nframes, anim.o.width, anim.o.height, anim.t0,
+           lp_anim_frame_time(&anim, anim.nframes - 1), anim.o.fps, anim.o.slow,
+           rq.still ? "; " : "", rq.still ? rq.still : "");
   for (int k = 0; k < LP_ANIM_MAX_RUNS; k++) {
     lp_traj_free(&tr[k]);
     lp_traj_free(&nd[k]);

@@ -13,27 +13,6 @@
 #include "summary.h"
 #include "uncertainty.h"
 
-static void print_report(const lp_uncertainty *u, const char *desc) {
-  const lp_sweep *sw = u->sw;
-  const lp_scenario *base = &sw->base.sc;
-  printf("uncertainty      %s model (%s), scenario %s\n", lp_model_name(u->model),
-         u->model == LP_MODEL_REDUCED ? lp_preset_name(base->reduced.preset) : "ODE chain", desc);
-  for (size_t r = 0; r < sw->nrandom; r++) {
-    const lp_key_def *k = lp_key_find(sw->random[r].section, sw->random[r].name, NULL);
-    printf("input            %s.%s = %.6g, sigma %.4g (%s)\n", k->section, k->name,
-           lp_key_get_number(base, k), sw->random[r].sigma,
-           sw->random[r].dist == LP_DRAW_NORMAL ? "normal" : "uniform");
-  }
-  printf("samples          %zu, seed %lu: %zu ran (%zu arrested), %zu rejected by the scenario's "
-         "rules, %zu failed\n",
-         u->nsamples, sw->seed, u->ran, u->arrested, u->rejected, u->failed);
-  printf("drop at arrest   mean %.6f m, std %.4g m, median %.6f m, 5-95%% [%.6f, %.6f] m\n",
-         u->drop_mean, u->drop_std, u->drop_median, u->drop_p05, u->drop_p95);
-  if (isfinite(u->drop_std_linear))
-    printf("linear           std %.4g m from CVODES sensitivities (MC/linear %.4f)\n",
-           u->drop_std_linear, u->drop_std / u->drop_std_linear);
-}
-
 static int write_outputs(const uncertainty_opts *o, const lp_uncertainty *u, const lp_dataset *data,
                          lp_error *err) {
   cJSON *doc = lp_uncertainty_json(u);
@@ -56,27 +35,10 @@ static int write_outputs(const uncertainty_opts *o, const lp_uncertainty *u, con
 
 /* The data, the base scenario and the outputs, all checked before any run. */
 static int prepare(uncertainty_opts *o, lp_dataset *data, char *desc, size_t ndesc, lp_error *err) {
-  lp_sweep *sw = &o->sw;
-  lp_model_kind model = o->model ? LP_MODEL_MULTIBODY : LP_MODEL_REDUCED;
-  if (sw->nrandom == 0)
-    return lp_fail(err, LP_BAD_INPUT,
-                   "lp uncertainty: give at least one --uncertain section.key=SIGMA");
-  sw->samples = (size_t)(o->samples > 0 ? o->samples : model == LP_MODEL_REDUCED ? 1000 : 40);
-  sw->models = model == LP_MODEL_REDUCED ? LP_SWEEP_REDUCED : LP_SWEEP_MULTIBODY;
-  sw->seed = (unsigned long)o->seed;
-  for (int f = 0; f < o->nfiles; f++)
-    if (lp_data_read(data, o->files[f], &o->data_opts, err) != LP_OK)
-      return err->code;
-  if (lp_data_check_tracks(&o->data_opts, err) != LP_OK)
-    return err->code;
-  o->req.runs_multibody = model == LP_MODEL_MULTIBODY;
-  lp_scenario base;
-  if (lp_scenario_build(&o->req, LP_BASE_EXPERIMENT, &base, desc, ndesc, err) != LP_OK)
-    return err->code;
-  lp_builder_init(&sw->base, LP_BASE_SCRIPT);
-  sw->base.sc = base;
-  sw->base.for_multibody = o->req.runs_multibody;
-  if (lp_sweep_prepare(sw, err) != LP_OK)
+  o->rq.model = o->model ? LP_MODEL_MULTIBODY : LP_MODEL_REDUCED;
+  o->rq.sweep = &o->sw;
+  o->rq.seed = (unsigned long)o->seed;
+  if (lp_uncertainty_prepare(&o->rq, data, desc, ndesc, err) != LP_OK)
     return err->code;
   if (o->out_dir) {
     if (lp_make_dirs(o->out_dir, err) != LP_OK)
@@ -107,7 +69,7 @@ int lp_cli_cmd_uncertainty(void *opts, lp_error *err) {
                             (int)o->threads, p, err);
     lp_cli_progress_end(&progress);
     if (u.samples)
-      print_report(&u, desc);
+      lp_uncertainty_print(&u, desc, stdout);
     if (rc == LP_OK)
       rc = write_outputs(o, &u, data, err);
     lp_uncertainty_free(&u);

@@ -512,28 +512,23 @@ static const char *const readings[] = {"drop", "depth", NULL};
 
 static const char *const jacobians[] = {"sensitivities", "differences", NULL};
 
-static int add_free(void *opts, const char *v, lp_error *err) {
-  lp_fit_model *fm = &((fit_opts *)opts)->fm;
-  if (fm->np == LP_FIT_MAX_PARAMS)
-    return lp_fail(err, LP_BAD_INPUT, "--free: at most %d parameters", LP_FIT_MAX_PARAMS);
-  return lp_fit_param_parse(v, &fm->par[fm->np++], err);
-}
-
 static const lp_opt fit_options[] = {
     {.name = "--data",
      .kind = LP_OPT_LIST,
      .value = "FILE",
      .help = "measured data (required): a trajectory CSV, a Tracker export or a drop table, told "
              "apart by their content",
-     .at = AT(files),
+     .at = AT(rq.files),
      .max = LP_DATA_MAX_FILES,
-     .count_at = AT(nfiles)},
+     .count_at = AT(rq.nfiles)},
     {.name = "--free",
-     .kind = LP_OPT_CALL,
+     .kind = LP_OPT_LIST,
      .value = "SECTION.KEY=LO:HI",
      .help = "a scenario key fitted within its bounds (required; data.t0: the release time in "
              "the data's clock)",
-     .call = add_free},
+     .at = AT(rq.free),
+     .max = LP_FIT_MAX_PARAMS,
+     .count_at = AT(rq.nfree)},
     {.name = "--model",
      .kind = LP_OPT_CHOICE,
      .help = "the model fitted",
@@ -544,7 +539,7 @@ static const lp_opt fit_options[] = {
      .kind = LP_OPT_CALL,
      .value = "NAME=heavy|light",
      .help = "which bob a Tracker track is (a name with heavy or light in it needs none)",
-     .at = AT(data_opts),
+     .at = AT(rq.data),
      .call = add_track},
     {.name = "--reading",
      .kind = LP_OPT_CHOICE,
@@ -557,7 +552,7 @@ static const lp_opt fit_options[] = {
      .value = "S",
      .help = "every value's standard uncertainty, in the data's units, where the data give none",
      .fallback = "the data's own, else the residuals' rms",
-     .at = AT(sigma),
+     .at = AT(rq.data.sigma),
      .lo = 0,
      .hi = INFINITY,
      .open_lo = 1},
@@ -588,7 +583,7 @@ static const lp_opt fit_options[] = {
      .value = "F",
      .help = "the differences' step, a fraction of each parameter's range",
      .fallback = "0.01 for the chain, 1e-4 for the reduced model",
-     .at = AT(fd_step),
+     .at = AT(rq.fd_step),
      .lo = 0,
      .hi = 0.5,
      .open_lo = 1,
@@ -606,7 +601,7 @@ static const lp_opt fit_options[] = {
     {.name = "--quiet", .kind = LP_OPT_FLAG, .help = "no progress on stderr", .at = AT(quiet)},
 };
 
-static void fit_init(void *opts) { ((fit_opts *)opts)->data_opts.reading = LP_MEASURE_DROP; }
+static void fit_init(void *opts) { ((fit_opts *)opts)->rq.data.reading = LP_MEASURE_DROP; }
 
 const lp_command lp_cmd_fit = {
     .name = "fit",
@@ -619,7 +614,7 @@ const lp_command lp_cmd_fit = {
     .opts = fit_options,
     .nopts = sizeof fit_options / sizeof fit_options[0],
     .flags = LP_CMD_SCENARIO,
-    .request_at = AT(req),
+    .request_at = AT(rq.scenario),
     .size = sizeof(fit_opts),
     .init = fit_init,
     .run = lp_cli_cmd_fit,
@@ -706,7 +701,7 @@ static const lp_opt uncertainty_options[] = {
      .value = "N",
      .help = "Monte Carlo samples",
      .fallback = "1000 for the reduced model, 40 for the chain",
-     .at = AT(samples),
+     .at = AT(rq.samples),
      .lo = 2,
      .hi = 1e7},
     {.name = "--seed",
@@ -735,14 +730,14 @@ static const lp_opt uncertainty_options[] = {
      .kind = LP_OPT_LIST,
      .value = "FILE",
      .help = "measured heavy-bob data drawn against the band in uncertainty.png",
-     .at = AT(files),
+     .at = AT(rq.files),
      .max = LP_DATA_MAX_FILES,
-     .count_at = AT(nfiles)},
+     .count_at = AT(rq.nfiles)},
     {.name = "--track",
      .kind = LP_OPT_CALL,
      .value = "NAME=heavy|light",
      .help = "which bob a Tracker track is",
-     .at = AT(data_opts),
+     .at = AT(rq.data),
      .call = add_track},
     {.name = "--out-dir",
      .kind = LP_OPT_TEXT,
@@ -760,7 +755,7 @@ static const lp_opt uncertainty_options[] = {
 static void uncertainty_init(void *opts) {
   uncertainty_opts *o = opts;
   o->seed = 1;
-  o->data_opts.reading = LP_MEASURE_DROP;
+  o->rq.data.reading = LP_MEASURE_DROP;
 }
 
 const lp_command lp_cmd_uncertainty = {
@@ -775,7 +770,7 @@ const lp_command lp_cmd_uncertainty = {
     .opts = uncertainty_options,
     .nopts = sizeof uncertainty_options / sizeof uncertainty_options[0],
     .flags = LP_CMD_SCENARIO,
-    .request_at = AT(req),
+    .request_at = AT(rq.scenario),
     .size = sizeof(uncertainty_opts),
     .init = uncertainty_init,
     .run = lp_cli_cmd_uncertainty,

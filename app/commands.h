@@ -8,9 +8,10 @@
 #include "cli_common.h"
 #include "compare.h"
 #include "data.h"
-#include "fit.h"
+#include "fit_task.h"
 #include "study.h"
 #include "sweep.h"
+#include "uncertainty.h"
 
 typedef struct run_opts {
   lp_scenario_request req;
@@ -62,15 +63,10 @@ typedef struct experiment_opts {
 } experiment_opts;
 
 typedef struct fit_opts {
-  lp_scenario_request req;
-  lp_fit_model fm; /* model, jac, fd_step and the free parameters set by the options */
-  lp_data_options data_opts;
-  const char *files[LP_DATA_MAX_FILES];
-  int nfiles;
+  lp_fit_task_request rq; /* the data, the scenario, the free keys, sigma, fd_step */
   const char *out_dir, *json;
   int model, reading, jacobian, quiet;
   long starts, threads;
-  double sigma, fd_step;
 } fit_opts;
 
 typedef struct sensitivity_opts {
@@ -82,14 +78,11 @@ typedef struct sensitivity_opts {
 } sensitivity_opts;
 
 typedef struct uncertainty_opts {
-  lp_scenario_request req;
-  lp_sweep sw; /* the random keys */
-  lp_data_options data_opts;
-  const char *files[LP_DATA_MAX_FILES];
-  int nfiles;
+  lp_uncertainty_task_request rq; /* the scenario, the samples, the data and its tracks */
+  lp_sweep sw;                    /* the random keys */
   const char *out_dir, *json;
   int model, quiet;
-  long samples, seed, threads;
+  long seed, threads;
 } uncertainty_opts;
 
 typedef struct animate_opts {

@@ -167,6 +167,42 @@ int lp_data_read(lp_dataset *ds, const char *path, lp_data_options *opt, lp_erro
   return rc;
 }
 
+int lp_data_read_table(lp_dataset *ds, const char *name, const lp_traj *table, lp_data_options *opt,
+                       lp_error *err) {
+  if (ds->nfiles == LP_DATA_MAX_FILES)
+    return lp_fail(err, LP_BAD_INPUT, "data: at most %d files or tables", LP_DATA_MAX_FILES);
+  if (table->ncols == 0 || strcmp(table->names[0], "t") != 0)
+    return lp_fail(err, LP_BAD_INPUT, "%s: its first column must be the time, t", name);
+  /* The cells a CSV of these numbers holds: %.17g reads back to the same double. */
+  lp_csv_records recs = {0, table->nrows + 1, calloc(table->nrows + 1, sizeof(lp_csv_record))};
+  int rc = recs.rec ? LP_OK : lp_fail(err, LP_BAD_INPUT, "%s: out of memory", name);
+  for (size_t r = 0; rc == LP_OK && r <= table->nrows; r++) {
+    lp_csv_record *rec = &recs.rec[recs.n++];
+    *rec = (lp_csv_record){r + 1, table->ncols, calloc(table->ncols, sizeof(char *))};
+    for (size_t c = 0; rec->cells && c < table->ncols; c++) {
+      char cell[32] = "";
+      double v = r ? lp_traj_at(table, r - 1, c) : 0;
+      if (r && isfinite(v))
+        snprintf(cell, sizeof cell, "%.17g", v);
+      rec->cells[c] = strdup(r ? cell : table->names[c]);
+      if (!rec->cells[c])
+        rec->ncells = c;
+    }
+    if (!rec->cells || rec->ncells != table->ncols)
+      rc = lp_fail(err, LP_BAD_INPUT, "%s: out of memory", name);
+  }
+  int file = ds->nfiles;
+  snprintf(ds->files[file], sizeof ds->files[file], "%s", name);
+  ds->sigma_note[file][0] = '\0';
+  ds->kind[file] = LP_DATA_TRAJECTORY;
+  if (rc == LP_OK) {
+    ds->nfiles++;
+    rc = lp_data_read_trajectory(ds, &recs, file, opt, err);
+  }
+  lp_csv_records_free(&recs);
+  return rc;
+}
+
 void lp_dataset_free(lp_dataset *ds) {
   free(ds->d);
   free(ds->groups);

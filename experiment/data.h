@@ -81,6 +81,13 @@ int lp_data_track_option(lp_data_options *o, const char *arg, lp_error *err);
 /* Reads one file into the dataset (appending), telling its kind from its
  * content. Code 2 naming the file and line of anything malformed. */
 int lp_data_read(lp_dataset *ds, const char *path, lp_data_options *opt, lp_error *err);
+/* Columns in memory (t and any of the model's columns, optionally
+ * <column>_sigma; NaN: not measured at that time) as measured data, read as
+ * a trajectory CSV of the same content would be; name stands for the file
+ * in messages and reports. */
+struct lp_traj;
+int lp_data_read_table(lp_dataset *ds, const char *name, const struct lp_traj *table,
+                       lp_data_options *opt, lp_error *err);
 /* After every file: each --track must have matched a track. */
 int lp_data_check_tracks(const lp_data_options *opt, lp_error *err);
 void lp_dataset_free(lp_dataset *ds);

@@ -177,3 +177,75 @@ cJSON *lp_sensitivity_json(const lp_sensitivity *s, const lp_sensitivity *check,
   }
   return doc;
 }
+
+int lp_sensitivity_parse_keys(const char *list, lp_sensitivity *s, lp_error *err) {
+  char buf[4096];
+  snprintf(buf, sizeof buf, "%s", list);
+  for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    char *dot = strchr(tok, '.');
+    if (!dot)
+      return lp_fail(err, LP_BAD_INPUT, "--keys '%s': expected section.key", tok);
+    *dot = '\0';
+    const lp_key_def *k = lp_key_find(tok, dot + 1, NULL);
+    if (!k)
+      return lp_fail(err, LP_BAD_INPUT, "--keys %s.%s: unknown key", tok, dot + 1);
+    if (k->type != LP_KEY_DOUBLE)
+      return lp_fail(err, LP_BAD_INPUT, "--keys %s.%s: not a real-valued key", tok, dot + 1);
+    if (s->nk == LP_SENSITIVITY_MAX_KEYS)
+      return lp_fail(err, LP_BAD_INPUT, "--keys: at most %d", LP_SENSITIVITY_MAX_KEYS);
+    s->key[s->nk++] = k;
+  }
+  if (s->nk == 0)
+    return lp_fail(err, LP_BAD_INPUT, "--keys: no key given");
+  return LP_OK;
+}
+
+void lp_sensitivity_print(const lp_sensitivity *s, const lp_sensitivity *check, lp_model_kind model,
+                          const lp_scenario *sc, const char *desc, FILE *out) {
+  fprintf(out, "sensitivity      %s model (%s), scenario %s\n", lp_model_name(model),
+          model == LP_MODEL_REDUCED ? lp_preset_name(sc->reduced.preset) : "ODE chain", desc);
+  fprintf(out, "output           heavy bob's drop %s: %.6f m at t = %.6f s\n",
+          s->arrested ? "at arrest" : "at t_end (not arrested)", s->drop, s->arrest_time);
+  fprintf(out, "method           %s%s\n", s->method,
+          check ? ", beside central differences (--check)" : "");
+  fprintf(out, "%-24s %13s %13s %11s %13s%s\n", "key", "value", "d drop/d key", "elasticity",
+          "d t_arr/d key", check ? "   differences  rel. diff" : "");
+  for (int i = 0; i < s->nk; i++) {
+    char name[96];
+    snprintf(name, sizeof name, "%s.%s", s->key[i]->section, s->key[i]->name);
+    /* + 0.0: an exact zero prints as 0, not -0 */
+    fprintf(out, "%-24s %13.6g %13.6g %11.4g %13.6g", name, s->value[i], s->d_drop[i] + 0.0,
+            s->elasticity[i] + 0.0, s->d_time[i] + 0.0);
+    if (check) {
+      double rel = fabs(s->d_drop[i] - check->d_drop[i]) / fmax(fabs(check->d_drop[i]), 1e-300);
+      fprintf(out, "  %13.6g  %9.2g", check->d_drop[i],
+              check->d_drop[i] == 0 && s->d_drop[i] == 0 ? 0 : rel);
+    }
+    fputc('\n', out);
+  }
+}
+
+int lp_sensitivity_task_run(const lp_sensitivity_task_request *rq, lp_sensitivity_task *t,
+                            lp_error *err) {
+  memset(t, 0, sizeof *t);
+  lp_sensitivity *s = &t->s;
+  if (rq->keys
+          ? lp_sensitivity_parse_keys(rq->keys, s, err) != LP_OK
+          : (s->nk = lp_sensitivity_physical_keys(rq->model, s->key, LP_SENSITIVITY_MAX_KEYS)) < 0)
+    return err->code;
+  lp_scenario_request scenario = rq->scenario;
+  scenario.runs_multibody = rq->model == LP_MODEL_MULTIBODY;
+  if (lp_scenario_build(&scenario, LP_BASE_EXPERIMENT, &t->sc, t->description,
+                        sizeof t->description, err) != LP_OK)
+    return err->code;
+  double step = rq->step > 0 ? rq->step : rq->model == LP_MODEL_MULTIBODY ? 1e-2 : 1e-4;
+  if (lp_sensitivity_run(rq->model, &t->sc, s, 0, step, rq->threads, err) != LP_OK)
+    return err->code;
+  t->checked = rq->check;
+  if (rq->check) {
+    t->check = *s;
+    if (lp_sensitivity_run(rq->model, &t->sc, &t->check, 1, step, rq->threads, err) != LP_OK)
+      return err->code;
+  }
+  return LP_OK;
+}

@@ -7,7 +7,10 @@
 #ifndef LP_SENSITIVITY_H
 #define LP_SENSITIVITY_H
 
+#include <stdio.h>
+
 #include "run_model.h"
+#include "scenario_request.h"
 
 #define LP_SENSITIVITY_MAX_KEYS 96
 
@@ -41,5 +44,32 @@ struct cJSON;
  * central differences beside each derivative. */
 struct cJSON *lp_sensitivity_json(const lp_sensitivity *s, const lp_sensitivity *check,
                                   lp_model_kind model);
+
+/* "section.key,section.key,...": real-valued keys, into s->key. */
+int lp_sensitivity_parse_keys(const char *list, lp_sensitivity *s, lp_error *err);
+/* What lp sensitivity prints; check (may be NULL) adds the differences. */
+void lp_sensitivity_print(const lp_sensitivity *s, const lp_sensitivity *check, lp_model_kind model,
+                          const lp_scenario *sc, const char *desc, FILE *out);
+
+/* lp sensitivity as the CLI and liblp ask for it: the scenario (the report's
+ * experiment by default), the keys (NULL: every physical key), --check. */
+typedef struct lp_sensitivity_task_request {
+  lp_scenario_request scenario;
+  lp_model_kind model;
+  const char *keys;
+  int check;
+  double step; /* relative; 0: 1e-4 (reduced), 0.01 (chain) */
+  int threads;
+} lp_sensitivity_task_request;
+
+typedef struct lp_sensitivity_task {
+  lp_sensitivity s, check; /* check: with --check, the central differences */
+  int checked;
+  lp_scenario sc;
+  char description[512];
+} lp_sensitivity_task;
+
+int lp_sensitivity_task_run(const lp_sensitivity_task_request *rq, lp_sensitivity_task *t,
+                            lp_error *err);
 
 #endif

@@ -141,6 +141,32 @@ static double linear_std(const lp_uncertainty *u) {
   return v;
 }
 
+int lp_uncertainty_prepare(const lp_uncertainty_task_request *rq, lp_dataset *data, char *desc,
+                           size_t ndesc, lp_error *err) {
+  lp_sweep *sw = rq->sweep;
+  if (sw->nrandom == 0)
+    return lp_fail(err, LP_BAD_INPUT,
+                   "lp uncertainty: give at least one --uncertain section.key=SIGMA");
+  sw->samples = (size_t)(rq->samples > 0 ? rq->samples : rq->model == LP_MODEL_REDUCED ? 1000 : 40);
+  sw->models = rq->model == LP_MODEL_REDUCED ? LP_SWEEP_REDUCED : LP_SWEEP_MULTIBODY;
+  sw->seed = rq->seed;
+  lp_data_options dopt = rq->data;
+  for (int f = 0; f < rq->nfiles; f++)
+    if (lp_data_read(data, rq->files[f], &dopt, err) != LP_OK)
+      return err->code;
+  if (lp_data_check_tracks(&dopt, err) != LP_OK)
+    return err->code;
+  lp_scenario_request scenario = rq->scenario;
+  scenario.runs_multibody = rq->model == LP_MODEL_MULTIBODY;
+  lp_scenario base;
+  if (lp_scenario_build(&scenario, LP_BASE_EXPERIMENT, &base, desc, ndesc, err) != LP_OK)
+    return err->code;
+  lp_builder_init(&sw->base, LP_BASE_SCRIPT);
+  sw->base.sc = base;
+  sw->base.for_multibody = scenario.runs_multibody;
+  return lp_sweep_prepare(sw, err);
+}
+
 int lp_uncertainty_run(lp_uncertainty *u, const lp_sweep *sw, lp_model_kind model, int threads,
                        const lp_progress *progress, lp_error *err) {
   memset(u, 0, sizeof *u);
@@ -269,26 +295,47 @@ static size_t measured_heavy_y(const lp_uncertainty *u, const lp_dataset *data, 
   return nd;
 }
 
-int lp_uncertainty_plot(const lp_uncertainty *u, const lp_dataset *data, const char *path,
-                        lp_error *err) {
-  const size_t N = u->nsamples, T = u->ntimes;
+size_t lp_uncertainty_band_rows(const lp_uncertainty *u) {
   size_t nt = 0;
-  for (size_t i = 0; i < N; i++)
+  for (size_t i = 0; i < u->nsamples; i++)
     if (u->samples[i].rc == LP_OK && u->samples[i].nrows > nt)
       nt = u->samples[i].nrows;
-  double *q[3], *col = malloc((N + 1) * sizeof *col);
-  for (int k = 0; k < 3; k++)
-    q[k] = malloc((nt + 1) * sizeof *q[k]);
-  for (size_t r = 0; r < nt; r++) { /* the 5, 50 and 95% of the samples at each output time */
+  return nt;
+}
+
+void lp_uncertainty_band(const lp_uncertainty *u, double *band) {
+  const size_t N = u->nsamples, T = u->ntimes, nt = lp_uncertainty_band_rows(u);
+  double *col = malloc((N + 1) * sizeof *col);
+  for (size_t r = 0; col && r < nt; r++) { /* the 5, 50 and 95% of the samples at each time */
     size_t m = 0;
     for (size_t i = 0; i < N; i++)
       if (u->samples[i].rc == LP_OK && isfinite(u->heavy_y[i * T + r]))
         col[m++] = u->heavy_y[i * T + r];
     gsl_sort(col, 1, m);
-    q[0][r] = quantile(col, m, 0.05);
-    q[1][r] = quantile(col, m, 0.5);
-    q[2][r] = quantile(col, m, 0.95);
+    double *row = band + 4 * r;
+    row[0] = u->t[r];
+    row[1] = quantile(col, m, 0.05);
+    row[2] = quantile(col, m, 0.5);
+    row[3] = quantile(col, m, 0.95);
   }
+  free(col);
+}
+
+int lp_uncertainty_plot(const lp_uncertainty *u, const lp_dataset *data, const char *path,
+                        lp_error *err) {
+  const size_t nt = lp_uncertainty_band_rows(u);
+  double *band = malloc((4 * nt + 1) * sizeof *band), *q[3];
+  for (int k = 0; k < 3; k++)
+    q[k] = malloc((nt + 1) * sizeof *q[k]);
+  if (!band || !q[0] || !q[1] || !q[2]) {
+    free(band), free(q[0]), free(q[1]), free(q[2]);
+    return lp_fail(err, LP_BAD_INPUT, "out of memory");
+  }
+  lp_uncertainty_band(u, band);
+  for (size_t r = 0; r < nt; r++)
+    for (int k = 0; k < 3; k++)
+      q[k][r] = band[4 * r + 1 + (size_t)k];
+  free(band);
   size_t nmax = data ? data->n : 0;
   double *dx = malloc((nmax + 1) * sizeof *dx), *dy = malloc((nmax + 1) * sizeof *dy),
          *de = malloc((nmax + 1) * sizeof *de);
@@ -306,6 +353,28 @@ int lp_uncertainty_plot(const lp_uncertainty *u, const lp_dataset *data, const c
   int rc = lp_plot_write(path, &p, 1, 1, 900, 600, err);
   for (int k = 0; k < 3; k++)
     free(q[k]);
-  free(col), free(dx), free(dy), free(de);
+  free(dx), free(dy), free(de);
   return rc;
+}
+
+void lp_uncertainty_print(const lp_uncertainty *u, const char *desc, FILE *out) {
+  const lp_sweep *sw = u->sw;
+  const lp_scenario *base = &sw->base.sc;
+  fprintf(out, "uncertainty      %s model (%s), scenario %s\n", lp_model_name(u->model),
+          u->model == LP_MODEL_REDUCED ? lp_preset_name(base->reduced.preset) : "ODE chain", desc);
+  for (size_t r = 0; r < sw->nrandom; r++) {
+    const lp_key_def *k = lp_key_find(sw->random[r].section, sw->random[r].name, NULL);
+    fprintf(out, "input            %s.%s = %.6g, sigma %.4g (%s)\n", k->section, k->name,
+            lp_key_get_number(base, k), sw->random[r].sigma,
+            sw->random[r].dist == LP_DRAW_NORMAL ? "normal" : "uniform");
+  }
+  fprintf(out,
+          "samples          %zu, seed %lu: %zu ran (%zu arrested), %zu rejected by the scenario's "
+          "rules, %zu failed\n",
+          u->nsamples, sw->seed, u->ran, u->arrested, u->rejected, u->failed);
+  fprintf(out, "drop at arrest   mean %.6f m, std %.4g m, median %.6f m, 5-95%% [%.6f, %.6f] m\n",
+          u->drop_mean, u->drop_std, u->drop_median, u->drop_p05, u->drop_p95);
+  if (isfinite(u->drop_std_linear))
+    fprintf(out, "linear           std %.4g m from CVODES sensitivities (MC/linear %.4f)\n",
+            u->drop_std_linear, u->drop_std / u->drop_std_linear);
 }

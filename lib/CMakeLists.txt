@@ -6,7 +6,7 @@
 # exports the names lp.h declares and nothing else (ctest api.exports).
 set(LP_LIBRARY_PARTS lp_core lp_reduced lp_multibody lp_compare lp_animate lp_runner
                      lp_experiment)
-add_library(liblp SHARED lp_api.c)
+add_library(liblp SHARED api_core.c api_sweep.c api_experiment.c)
 foreach(part ${LP_LIBRARY_PARTS})
   target_sources(liblp PRIVATE $<TARGET_OBJECTS:${part}>)
   target_include_directories(liblp

@@ -1,7 +1,7 @@
 # The Python package looping_pendulum (ctypes over liblp). In the build tree
 # it is <build>/python/looping_pendulum, importable with
 # PYTHONPATH=<build>/python; cmake --install puts it under LP_PYTHON_INSTALL_DIR.
-set(LP_PY_SOURCES __init__.py _lib.py)
+set(LP_PY_SOURCES __init__.py _lib.py experiment.py)
 set(pkg ${CMAKE_CURRENT_BINARY_DIR}/looping_pendulum)
 set(copies)
 foreach(f ${LP_PY_SOURCES})

@@ -97,6 +97,9 @@ LP_API const double *lp_table_data(const lp_table *t);
 /* Reads a trajectory CSV with lp compare's checks (required columns,
  * numbers, increasing t). */
 LP_API lp_table *lp_table_load(const char *path, lp_status *st);
+/* Reads any numeric CSV whose first column is an increasing t (the chain's
+ * node positions, `lp multibody --nodes`). */
+LP_API lp_table *lp_table_load_nodes(const char *path, lp_status *st);
 /* Writes the table as `lp reduced --out` does (the same bytes): a temporary
  * file renamed into place, so a failure leaves nothing at path. */
 LP_API int lp_table_save(const lp_table *t, const char *path, lp_status *st);
@@ -137,6 +140,133 @@ LP_API void lp_result_free(lp_result *r);
 LP_API char *lp_compare_json(const lp_table *a, const lp_table *b, const char *name_a,
                              const char *name_b, const char *const *tols, size_t ntols,
                              lp_status *st);
+
+/* A table built from numbers: ncols named columns, nrows rows, data
+ * row-major. NaN is allowed: in measured data for a fit it means "not
+ * measured at that time". Free with lp_table_free. */
+LP_API lp_table *lp_table_new(const char *const *names, size_t ncols, const double *data,
+                              size_t nrows, lp_status *st);
+
+/* ---------- the experiment: fits, sensitivities, uncertainty ---------- */
+
+/* The scenario an experiment command builds, as `lp fit` (sensitivity,
+ * uncertainty, animate) would from --scenario, --preset and --set: the
+ * report's experiment unless a file is given (or a preset of the published
+ * script's). model: "reduced" or "multibody"; NULL: reduced. */
+typedef struct lp_scenario_args {
+  const char *model;
+  const char *scenario_file, *preset; /* may be NULL */
+  const char *const *sets;            /* "section.key=value", applied in order */
+  size_t nsets;
+} lp_scenario_args;
+
+/* lp fit's inputs. Fields left 0 or NULL take lp fit's defaults. */
+typedef struct lp_fit_request {
+  lp_scenario_args scenario;
+  const char *const *data_files; /* trajectory CSVs, Tracker exports, drop tables */
+  size_t ndata_files;
+  const lp_table *const
+      *data_tables; /* columns t, <column>[, <column>_sigma]...; NaN: not measured */
+  const char *const *data_table_names; /* how reports name each table (NULL: "table K") */
+  size_t ndata_tables;
+  const char *const *free; /* "section.key=lo:hi" (data.t0: the release time in the data's clock) */
+  size_t nfree;
+  const char *const *tracks; /* "NAME=heavy" or "NAME=light" for Tracker tracks */
+  size_t ntracks;
+  const char *reading;  /* a drop table's values: "drop" (NULL) or "depth" */
+  double sigma;         /* > 0: every value's sigma where the data give none */
+  int starts;           /* 0: 6 for the reduced model, 1 for the chain */
+  int threads;          /* 0: all cores */
+  const char *jacobian; /* "sensitivities" (NULL; the chain: differences) or "differences" */
+  double fd_step;       /* the differences' step, a fraction of each range; 0: the default */
+} lp_fit_request;
+
+typedef struct lp_fit_job lp_fit_job;
+
+/* Fits as `lp fit` does. NULL with st set on bad input (2, naming the file,
+ * line and key) or when the fit fails (3). */
+LP_API lp_fit_job *lp_fit_job_run(const lp_fit_request *req, lp_status *st);
+/* The report `lp fit --json` writes (values, standard errors, correlations,
+ * chi2, dof, p, residuals); what `lp fit` prints. */
+LP_API const char *lp_fit_job_report(const lp_fit_job *job);
+LP_API const char *lp_fit_job_text(const lp_fit_job *job);
+/* fit.png: the data against the fitted model, and the residuals. */
+LP_API int lp_fit_job_plot(const lp_fit_job *job, const char *path, lp_status *st);
+LP_API void lp_fit_job_free(lp_fit_job *job);
+
+/* lp sensitivity's inputs: keys NULL or empty for every physical key. */
+typedef struct lp_sensitivity_request {
+  lp_scenario_args scenario;
+  const char *const *keys; /* "section.key" */
+  size_t nkeys;
+  int check;   /* central differences beside CVODES' sensitivities */
+  double step; /* the differences' relative step; 0: 1e-4 (reduced), 0.01 (chain) */
+  int threads; /* 0: all cores */
+} lp_sensitivity_request;
+
+typedef struct lp_sensitivity_job lp_sensitivity_job;
+LP_API lp_sensitivity_job *lp_sensitivity_job_run(const lp_sensitivity_request *req, lp_status *st);
+/* `lp sensitivity --json`'s report, and what it prints. */
+LP_API const char *lp_sensitivity_job_report(const lp_sensitivity_job *job);
+LP_API const char *lp_sensitivity_job_text(const lp_sensitivity_job *job);
+LP_API void lp_sensitivity_job_free(lp_sensitivity_job *job);
+
+/* lp uncertainty's inputs. lp_uncertainty_request_init sets the CLI's
+ * defaults (seed 1, the model's sample count). */
+typedef struct lp_uncertainty_request {
+  lp_scenario_args scenario;
+  const char *const *uncertain; /* "section.key=SIGMA[:normal|uniform]" */
+  size_t nuncertain;
+  size_t samples; /* 0: 1000 for the reduced model, 40 for the chain */
+  unsigned long seed;
+  const char *const *data_files; /* measured heavy-bob data for the figure */
+  size_t ndata_files;
+  const char *const *tracks;
+  size_t ntracks;
+  int threads; /* 0: all cores; the numbers do not depend on it */
+} lp_uncertainty_request;
+
+LP_API void lp_uncertainty_request_init(lp_uncertainty_request *req);
+
+typedef struct lp_uncertainty_job lp_uncertainty_job;
+/* Runs every sample as `lp uncertainty` does; NULL with st set on bad input,
+ * or when fewer than two samples ran (3). */
+LP_API lp_uncertainty_job *lp_uncertainty_job_run(const lp_uncertainty_request *req, lp_status *st);
+/* `lp uncertainty --json`'s report, and what it prints. */
+LP_API const char *lp_uncertainty_job_report(const lp_uncertainty_job *job);
+LP_API const char *lp_uncertainty_job_text(const lp_uncertainty_job *job);
+/* The samples, one row each: sample, the drawn value of each uncertain key
+ * (named as the key), drop (m), arrest_time (s; NaN when not arrested) and
+ * status (0 arrested, 1 not arrested, 2 rejected by a scenario rule, 3
+ * failed); NaN where a sample did not run. Owned by the job. */
+LP_API const lp_table *lp_uncertainty_job_samples(const lp_uncertainty_job *job);
+/* heavy_y(t)'s band over the samples: t, p05, median, p95 (m). */
+LP_API const lp_table *lp_uncertainty_job_band(const lp_uncertainty_job *job);
+/* uncertainty.json, uncertainty.png and samples.csv into dir, as --out-dir writes them. */
+LP_API int lp_uncertainty_job_write(const lp_uncertainty_job *job, const char *dir, lp_status *st);
+LP_API void lp_uncertainty_job_free(lp_uncertainty_job *job);
+
+/* ---------- animation ---------- */
+
+/* lp animate's inputs; lp_animate_request_init sets the defaults (NaN or 0
+ * below). The scenario gives the rod and the string the runs ran with. */
+typedef struct lp_animate_request {
+  lp_scenario_args scenario;
+  const lp_table *const *trajectories; /* one or two */
+  const lp_table *const *nodes;        /* per trajectory, the chain's nodes or NULL; may be NULL */
+  const char *const *labels;           /* per trajectory or NULL; may be NULL */
+  size_t ntrajectories;
+  double fps, slow;      /* frames per second; GIF seconds per simulated second */
+  double t_start, t_end; /* s: the span drawn; NaN: the trajectories' */
+  int width, height;     /* px; 0: 520 x 520 */
+  const char *still;     /* also a PNG of one frame, or NULL */
+  double still_time;     /* s; NaN: the last frame */
+} lp_animate_request;
+
+LP_API void lp_animate_request_init(lp_animate_request *req);
+/* Writes the GIF at out as `lp animate` does; the number of frames, or 0
+ * with st set. */
+LP_API size_t lp_animate(const lp_animate_request *req, const char *out, lp_status *st);
 
 /* ---------- sweeps ---------- */
 

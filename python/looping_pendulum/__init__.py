@@ -24,8 +24,9 @@ import numpy as np
 
 from . import _lib
 
-__all__ = ["run", "compare", "sweep", "keys", "load", "Result", "Table", "Error", "BadInput",
-           "SimulationFailed", "ToleranceExceeded", "library_version"]
+__all__ = ["run", "compare", "sweep", "keys", "load", "load_nodes", "fit", "sensitivity",
+           "uncertainty", "animate", "Result", "Table", "Fit", "Sensitivity", "Uncertainty",
+           "Error", "BadInput", "SimulationFailed", "ToleranceExceeded", "library_version"]
 
 library_version = _lib.version().decode()
 
@@ -165,15 +166,24 @@ class Table:
             _raise(st)
 
 
-def load(path):
-    """Reads a trajectory CSV with lp compare's checks."""
+def _load(path, loader):
     st = _lib.Status()
-    ptr = _lib.table_load(os.fspath(path).encode(), st)
+    ptr = loader(os.fspath(path).encode(), st)
     if not ptr:
         _raise(st)
     t = Table(ptr, _Owned(ptr, _lib.table_free))
     t.name = os.fspath(path)
     return t
+
+
+def load(path):
+    """Reads a trajectory CSV with lp compare's checks."""
+    return _load(path, _lib.table_load)
+
+
+def load_nodes(path):
+    """Reads the chain's node positions (`lp multibody --nodes`: t, x_0, y_0, ...)."""
+    return _load(path, _lib.table_load_nodes)
 
 
 class Result(Table):
@@ -296,3 +306,6 @@ def keys():
     """Every scenario key: {"section.key": {"default", "type", "choices", "doc", ...}}
     with the defaults `lp keys` lists (the published script's)."""
     return {k["key"]: k for k in json.loads(_lib.take_string(_lib.keys_json()))}
+
+
+from .experiment import Fit, Sensitivity, Uncertainty, animate, fit, sensitivity, uncertainty  # noqa: E402

@@ -68,6 +68,7 @@ table_columns = _fn("lp_table_columns", _z, _p)
 table_column_name = _fn("lp_table_column_name", _s, _p, _z)
 table_data = _fn("lp_table_data", ctypes.POINTER(ctypes.c_double), _p)
 table_load = _fn("lp_table_load", _p, _s, _st)
+table_load_nodes = _fn("lp_table_load_nodes", _p, _s, _st)
 table_save = _fn("lp_table_save", ctypes.c_int, _p, _s, _st)
 table_free = _fn("lp_table_free", None, _p)
 run = _fn("lp_run", _p, _p, ctypes.c_uint, _st)
@@ -86,10 +87,74 @@ sweep_job_cell = _fn("lp_sweep_job_cell", _s, _p, _z, _z)
 sweep_job_free = _fn("lp_sweep_job_free", None, _p)
 
 
+_d = ctypes.c_double
+_i = ctypes.c_int
+_tables = ctypes.POINTER(ctypes.c_void_p)
+
+
+class ScenarioArgs(ctypes.Structure):
+    _fields_ = [("model", _s), ("scenario_file", _s), ("preset", _s), ("sets", _strs),
+                ("nsets", _z)]
+
+
+class FitRequest(ctypes.Structure):
+    _fields_ = [("scenario", ScenarioArgs), ("data_files", _strs), ("ndata_files", _z),
+                ("data_tables", _tables), ("data_table_names", _strs), ("ndata_tables", _z),
+                ("free", _strs), ("nfree", _z), ("tracks", _strs), ("ntracks", _z),
+                ("reading", _s), ("sigma", _d), ("starts", _i), ("threads", _i),
+                ("jacobian", _s), ("fd_step", _d)]
+
+
+class SensitivityRequest(ctypes.Structure):
+    _fields_ = [("scenario", ScenarioArgs), ("keys", _strs), ("nkeys", _z), ("check", _i),
+                ("step", _d), ("threads", _i)]
+
+
+class UncertaintyRequest(ctypes.Structure):
+    _fields_ = [("scenario", ScenarioArgs), ("uncertain", _strs), ("nuncertain", _z),
+                ("samples", _z), ("seed", ctypes.c_ulong), ("data_files", _strs),
+                ("ndata_files", _z), ("tracks", _strs), ("ntracks", _z), ("threads", _i)]
+
+
+class AnimateRequest(ctypes.Structure):
+    _fields_ = [("scenario", ScenarioArgs), ("trajectories", _tables), ("nodes", _tables),
+                ("labels", _strs), ("ntrajectories", _z), ("fps", _d), ("slow", _d),
+                ("t_start", _d), ("t_end", _d), ("width", _i), ("height", _i),
+                ("still", _s), ("still_time", _d)]
+
+
+table_new = _fn("lp_table_new", _p, _strs, _z, ctypes.POINTER(_d), _z, _st)
+fit_job_run = _fn("lp_fit_job_run", _p, ctypes.POINTER(FitRequest), _st)
+fit_job_report = _fn("lp_fit_job_report", _s, _p)
+fit_job_text = _fn("lp_fit_job_text", _s, _p)
+fit_job_plot = _fn("lp_fit_job_plot", _i, _p, _s, _st)
+fit_job_free = _fn("lp_fit_job_free", None, _p)
+sensitivity_job_run = _fn("lp_sensitivity_job_run", _p, ctypes.POINTER(SensitivityRequest), _st)
+sensitivity_job_report = _fn("lp_sensitivity_job_report", _s, _p)
+sensitivity_job_text = _fn("lp_sensitivity_job_text", _s, _p)
+sensitivity_job_free = _fn("lp_sensitivity_job_free", None, _p)
+uncertainty_request_init = _fn("lp_uncertainty_request_init", None,
+                               ctypes.POINTER(UncertaintyRequest))
+uncertainty_job_run = _fn("lp_uncertainty_job_run", _p, ctypes.POINTER(UncertaintyRequest), _st)
+uncertainty_job_report = _fn("lp_uncertainty_job_report", _s, _p)
+uncertainty_job_text = _fn("lp_uncertainty_job_text", _s, _p)
+uncertainty_job_samples = _fn("lp_uncertainty_job_samples", _p, _p)
+uncertainty_job_band = _fn("lp_uncertainty_job_band", _p, _p)
+uncertainty_job_write = _fn("lp_uncertainty_job_write", _i, _p, _s, _st)
+uncertainty_job_free = _fn("lp_uncertainty_job_free", None, _p)
+animate_request_init = _fn("lp_animate_request_init", None, ctypes.POINTER(AnimateRequest))
+animate = _fn("lp_animate", _z, ctypes.POINTER(AnimateRequest), _s, _st)
+
+
 def strings(items):
     """A C array of char * (kept alive by the returned object)."""
     enc = [s.encode() for s in items]
     return (ctypes.c_char_p * max(len(enc), 1))(*enc), len(enc)
+
+
+def pointers(items):
+    """A C array of void * (kept alive by the returned object)."""
+    return (ctypes.c_void_p * max(len(items), 1))(*items), len(items)
 
 
 def take_string(ptr):

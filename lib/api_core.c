@@ -2,38 +2,18 @@
  * same scenario builder, runs, writer, compare and sweep engine as the CLI,
  * so that a program (and the Python package) gets the CLI's numbers, bytes
  * and messages. */
-#define LP_BUILDING_LIBRARY
-#include "lp/lp.h"
 
 #include <cjson/cJSON.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "compare.h"
-#include "run_model.h"
-#include "scenario_request.h"
-#include "sweep.h"
-
-struct lp_config {
-  lp_scenario sc;
-  int models; /* LP_SWEEP_REDUCED, _MULTIBODY or _BOTH */
-  char desc[512];
-};
-
-struct lp_table {
-  lp_traj tr;
-};
+#include "api_internal.h"
 
 struct lp_result {
   lp_table traj, nodes;
   int has_traj, has_nodes;
   char *json, *text;
-};
-
-struct lp_sweep_job {
-  lp_sweep sw;
-  char ***rows; /* npoints x ncols cells, after the run */
 };
 
 _Static_assert((int)LP_STATUS_BAD_INPUT == (int)LP_BAD_INPUT &&
@@ -43,7 +23,7 @@ _Static_assert((int)LP_STATUS_BAD_INPUT == (int)LP_BAD_INPUT &&
 _Static_assert(sizeof(((lp_status *)0)->message) == sizeof(((lp_error *)0)->msg),
                "the public message holds the whole internal one");
 
-static int report(lp_status *st, const lp_error *err) {
+int lp_api_report(lp_status *st, const lp_error *err) {
   if (st) {
     st->code = err->code;
     memcpy(st->message, err->msg, sizeof st->message);
@@ -51,9 +31,9 @@ static int report(lp_status *st, const lp_error *err) {
   return err->code;
 }
 
-static void *fail_null(lp_status *st, lp_error *err, int code, const char *what) {
+void *lp_api_fail_null(lp_status *st, lp_error *err, int code, const char *what) {
   lp_fail(err, code, "%s", what);
-  report(st, err);
+  lp_api_report(st, err);
   return NULL;
 }
 
@@ -75,19 +55,19 @@ lp_config *lp_config_build(const char *model, const char *scenario_file, const c
   if (!models) {
     lp_fail(&err, LP_BAD_INPUT, "model '%s': expected reduced, multibody or both",
             model ? model : "(null)");
-    report(st, &err);
+    lp_api_report(st, &err);
     return NULL;
   }
   if (nsets > LP_REQUEST_MAX_SETS) {
     lp_fail(&err, LP_BAD_INPUT, "too many --set options (at most %d)", LP_REQUEST_MAX_SETS);
-    report(st, &err);
+    lp_api_report(st, &err);
     return NULL;
   }
   lp_scenario_request *o = calloc(1, sizeof *o);
   lp_config *cfg = calloc(1, sizeof *cfg);
   if (!o || !cfg) {
     free(o), free(cfg);
-    return fail_null(st, &err, LP_BAD_INPUT, "out of memory");
+    return lp_api_fail_null(st, &err, LP_BAD_INPUT, "out of memory");
   }
   o->scenario_path = scenario_file;
   o->preset = preset;
@@ -103,7 +83,7 @@ lp_config *lp_config_build(const char *model, const char *scenario_file, const c
   lp_base base = models & LP_SWEEP_MULTIBODY ? LP_BASE_EXPERIMENT : LP_BASE_SCRIPT;
   int rc = lp_scenario_build(o, base, &cfg->sc, cfg->desc, sizeof cfg->desc, &err);
   free(o);
-  report(st, &err);
+  lp_api_report(st, &err);
   if (rc != LP_OK) {
     free(cfg);
     return NULL;
@@ -127,9 +107,9 @@ int lp_config_get(const lp_config *cfg, const char *key, char *buf, size_t n, lp
   }
   if (!k)
     return lp_fail(&err, LP_BAD_INPUT, "key '%s': no such scenario key (see lp keys)", key),
-           report(st, &err);
+           lp_api_report(st, &err);
   lp_key_format(&cfg->sc, k, buf, n);
-  return report(st, &err);
+  return lp_api_report(st, &err);
 }
 
 char *lp_keys_json(void) {
@@ -172,27 +152,33 @@ long lp_table_column_index(const lp_table *t, const char *name) {
 }
 const double *lp_table_data(const lp_table *t) { return t->tr.data; }
 
-lp_table *lp_table_load(const char *path, lp_status *st) {
+static lp_table *load(const char *path, int nodes, lp_status *st) {
   lp_error err;
   lp_error_clear(&err);
   lp_table *t = calloc(1, sizeof *t);
   if (!t)
-    return fail_null(st, &err, LP_BAD_INPUT, "out of memory");
-  if (lp_traj_read_csv(&t->tr, path, &err) != LP_OK) {
+    return lp_api_fail_null(st, &err, LP_BAD_INPUT, "out of memory");
+  static const char *const t_only[] = {"t"};
+  int rc = nodes ? lp_table_read_csv(&t->tr, path, t_only, 1, "t", &err)
+                 : lp_traj_read_csv(&t->tr, path, &err);
+  if (rc != LP_OK) {
     lp_traj_free(&t->tr);
     free(t);
-    report(st, &err);
+    lp_api_report(st, &err);
     return NULL;
   }
-  report(st, &err);
+  lp_api_report(st, &err);
   return t;
 }
+
+lp_table *lp_table_load(const char *path, lp_status *st) { return load(path, 0, st); }
+lp_table *lp_table_load_nodes(const char *path, lp_status *st) { return load(path, 1, st); }
 
 int lp_table_save(const lp_table *t, const char *path, lp_status *st) {
   lp_error err;
   lp_error_clear(&err);
   lp_traj_write_csv(&t->tr, path, &err);
-  return report(st, &err);
+  return lp_api_report(st, &err);
 }
 
 void lp_table_free(lp_table *t) {
@@ -204,25 +190,19 @@ void lp_table_free(lp_table *t) {
 
 /* ---------- runs ---------- */
 
-static char *summary_text(const lp_run_summary *sum) {
+char *lp_api_capture(void (*print)(const void *what, FILE *out), const void *what) {
   char *buf = NULL;
   size_t n = 0;
   FILE *f = open_memstream(&buf, &n);
   if (!f)
     return NULL;
-  lp_summary_print(sum, f);
+  print(what, f);
   fclose(f);
   return buf;
 }
 
-/* The --json file's text: the same cJSON print and trailing newline. */
-static char *summary_json(const lp_run_summary *sum) {
-  cJSON *doc = cJSON_CreateObject();
-  if (!doc)
-    return NULL;
-  lp_summary_to_json(sum, doc);
-  char *text = cJSON_Print(doc);
-  cJSON_Delete(doc);
+char *lp_api_json_text(const cJSON *doc) {
+  char *text = doc ? cJSON_Print(doc) : NULL;
   if (!text)
     return NULL;
   size_t n = strlen(text);
@@ -235,6 +215,19 @@ static char *summary_json(const lp_run_summary *sum) {
   return out;
 }
 
+static void print_summary(const void *sum, FILE *out) { lp_summary_print(sum, out); }
+
+/* The --json file's text: the same cJSON print and trailing newline. */
+static char *summary_json(const lp_run_summary *sum) {
+  cJSON *doc = cJSON_CreateObject();
+  if (!doc)
+    return NULL;
+  lp_summary_to_json(sum, doc);
+  char *text = lp_api_json_text(doc);
+  cJSON_Delete(doc);
+  return text;
+}
+
 lp_result *lp_run(const lp_config *cfg, unsigned flags, lp_status *st) {
   lp_error err;
   lp_error_clear(&err);
@@ -242,7 +235,7 @@ lp_result *lp_run(const lp_config *cfg, unsigned flags, lp_status *st) {
   lp_run_summary *sum = malloc(sizeof *sum);
   if (!r || !sum) {
     free(r), free(sum);
-    return fail_null(st, &err, LP_SIM_FAILED, "out of memory");
+    return lp_api_fail_null(st, &err, LP_SIM_FAILED, "out of memory");
   }
   lp_model_kind kind = cfg->models == LP_SWEEP_MULTIBODY ? LP_MODEL_MULTIBODY : LP_MODEL_REDUCED;
   lp_summary_init(sum, lp_model_name(kind));
@@ -263,11 +256,11 @@ lp_result *lp_run(const lp_config *cfg, unsigned flags, lp_status *st) {
   }
   snprintf(sum->scenario, sizeof sum->scenario, "%s", cfg->desc);
   r->json = summary_json(sum);
-  r->text = summary_text(sum);
+  r->text = lp_api_capture(print_summary, sum);
   free(sum);
   if (!r->json || !r->text)
     lp_fail(&err, LP_SIM_FAILED, "out of memory");
-  report(st, &err);
+  lp_api_report(st, &err);
   return r;
 }
 
@@ -288,7 +281,7 @@ void lp_result_free(lp_result *r) {
 
 /* ---------- compare ---------- */
 
-static int parse_tols(lp_tolerances *tol, const char *const *tols, size_t ntols, lp_error *err) {
+int lp_api_tolerances(lp_tolerances *tol, const char *const *tols, size_t ntols, lp_error *err) {
   lp_tolerances_default(tol);
   for (size_t k = 0; k < ntols; k++)
     if (lp_tolerances_parse(tol, tols[k], err) != LP_OK)
@@ -302,9 +295,9 @@ char *lp_compare_json(const lp_table *a, const lp_table *b, const char *name_a, 
   lp_error_clear(&err);
   lp_tolerances tol;
   lp_compare_report rep;
-  if (parse_tols(&tol, tols, ntols, &err) != LP_OK ||
+  if (lp_api_tolerances(&tol, tols, ntols, &err) != LP_OK ||
       lp_compare_trajectories(&a->tr, &b->tr, &tol, &rep, &err) != LP_OK) {
-    report(st, &err);
+    lp_api_report(st, &err);
     return NULL;
   }
   cJSON *doc = cJSON_CreateObject();
@@ -312,83 +305,9 @@ char *lp_compare_json(const lp_table *a, const lp_table *b, const char *name_a, 
   char *text = cJSON_Print(doc);
   cJSON_Delete(doc);
   if (!text)
-    return fail_null(st, &err, LP_BAD_INPUT, "out of memory");
+    return lp_api_fail_null(st, &err, LP_BAD_INPUT, "out of memory");
   if (rep.exceeded_any)
     lp_fail(&err, LP_EXCEEDED, "a channel exceeded its --tol tolerance");
-  report(st, &err);
+  lp_api_report(st, &err);
   return text;
-}
-
-/* ---------- sweeps ---------- */
-
-lp_sweep_job *lp_sweep_job_new(const lp_config *base, const char *const *varies, size_t nvaries,
-                               const char *const *tols, size_t ntols, lp_status *st) {
-  lp_error err;
-  lp_error_clear(&err);
-  lp_sweep_job *job = calloc(1, sizeof *job);
-  if (!job)
-    return fail_null(st, &err, LP_BAD_INPUT, "out of memory");
-  lp_sweep *sw = &job->sw;
-  sw->models = base->models;
-  /* As lp sweep: the base scenario, checked once, then copied for each point. */
-  lp_builder_init(&sw->base, LP_BASE_SCRIPT);
-  sw->base.sc = base->sc;
-  sw->base.for_multibody = (base->models & LP_SWEEP_MULTIBODY) != 0;
-  int rc = parse_tols(&sw->tol, tols, ntols, &err);
-  for (size_t k = 0; rc == LP_OK && k < nvaries; k++)
-    rc = lp_sweep_add_axis(sw, varies[k], &err);
-  if (rc == LP_OK)
-    rc = lp_sweep_prepare(sw, &err);
-  report(st, &err);
-  if (rc != LP_OK) {
-    lp_sweep_job_free(job);
-    return NULL;
-  }
-  return job;
-}
-
-size_t lp_sweep_job_points(const lp_sweep_job *job) { return job->sw.npoints; }
-size_t lp_sweep_job_columns(const lp_sweep_job *job) { return job->sw.ncols; }
-const char *lp_sweep_job_column_name(const lp_sweep_job *job, size_t col) {
-  return col < job->sw.ncols ? job->sw.header[col] : NULL;
-}
-
-static void free_rows(lp_sweep_job *job) {
-  if (!job->rows)
-    return;
-  for (size_t i = 0; i < job->sw.npoints; i++) {
-    if (!job->rows[i])
-      continue;
-    for (size_t c = 0; c < job->sw.ncols; c++)
-      free(job->rows[i][c]);
-    free(job->rows[i]);
-  }
-  free(job->rows);
-  job->rows = NULL;
-}
-
-int lp_sweep_job_run(lp_sweep_job *job, int threads, lp_status *st) {
-  lp_error err;
-  lp_error_clear(&err);
-  free_rows(job);
-  job->rows = calloc(job->sw.npoints + 1, sizeof *job->rows);
-  if (!job->rows)
-    return lp_fail(&err, LP_SIM_FAILED, "out of memory"), report(st, &err);
-  if (lp_sweep_run_in_memory(&job->sw, threads, job->rows, &err) != LP_OK)
-    free_rows(job);
-  return report(st, &err);
-}
-
-const char *lp_sweep_job_cell(const lp_sweep_job *job, size_t point, size_t col) {
-  if (!job->rows || point >= job->sw.npoints || col >= job->sw.ncols || !job->rows[point])
-    return NULL;
-  return job->rows[point][col];
-}
-
-void lp_sweep_job_free(lp_sweep_job *job) {
-  if (!job)
-    return;
-  free_rows(job);
-  lp_sweep_free(&job->sw);
-  free(job);
 }
