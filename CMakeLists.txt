@@ -71,7 +71,8 @@ set(lp_data_build ${PROJECT_BINARY_DIR}/${LP_DATA_INSTALL_DIR})
 set(lp_data_files
     scenarios/script.ini scenarios/experiment.ini reference/paper_table.csv
     tests/fixtures/fit_tracker.txt tests/fixtures/fit_trajectory.csv
-    tests/fixtures/fit_tracker_one_track.csv bench/bench_scipy.py bench/bench_octave.m)
+    tests/fixtures/fit_tracker_one_track.csv bench/bench_scipy.py bench/bench_octave.m
+    examples/fit_your_video.ipynb)
 set(lp_data_copies)
 foreach(f ${lp_data_files})
   # the fit fixtures ship under examples/: data for a first fit and for lp bench fit

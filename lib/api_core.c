@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "api_internal.h"
+#include "data_dir.h"
 
 struct lp_result {
   lp_table traj, nodes;
@@ -40,6 +41,13 @@ void *lp_api_fail_null(lp_status *st, lp_error *err, int code, const char *what)
 const char *lp_version(void) { return "1.0.0"; }
 
 void lp_free(void *p) { free(p); }
+
+int lp_data_folder(char *buf, size_t n, lp_status *st) {
+  lp_error err;
+  lp_error_clear(&err);
+  lp_data_dir(buf, n, &err);
+  return lp_api_report(st, &err);
+}
 
 /* ---------- scenarios ---------- */
 

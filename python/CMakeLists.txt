@@ -46,6 +46,15 @@ if(LP_SANITIZE)
   list(APPEND py_env "LD_PRELOAD=${asan_rt}:${ubsan_rt}" LP_PYTEST_QUICK=1
        "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
 endif()
+# The student's notebook (examples/fit_your_video.ipynb), run from a clean
+# kernel by nbconvert, against the CLI's numbers (Release builds: the kernel
+# would need the sanitizer runtimes preloaded).
+if(NOT LP_FUZZ AND NOT LP_SANITIZE)
+  add_test(NAME python.notebook COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/notebook_case.py
+                                        $<TARGET_FILE:lp> ${PROJECT_SOURCE_DIR}/examples/fit_your_video.ipynb
+                                        ${Python3_EXECUTABLE})
+  set_tests_properties(python.notebook PROPERTIES LABELS python ENVIRONMENT "${py_env}")
+endif()
 if(NOT LP_FUZZ)
   file(GLOB py_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
   foreach(t ${py_tests})

@@ -11,7 +11,7 @@ packages=(
 # Optional groups: `setup.sh fuzz` adds clang's libFuzzer and clang's OpenMP
 # runtime (SUNDIALS' CMake config asks for OpenMP even with LP_OPENMP=OFF, and
 # GCC's libgomp does not serve clang), `setup.sh python` what the Python
-# package's tests and the animation's GIF check need, `setup.sh bench` the
+# package's tests, the notebook's run and the animation's GIF check need, `setup.sh bench` the
 # other solvers lp bench compares against, `setup.sh cluster` a one-node Slurm
 # for the cluster tests (ctest -L cluster: they start and stop their own
 # munged, slurmctld and slurmd, in a network namespace that ip sets up).
@@ -19,7 +19,8 @@ cluster=0
 for group in "$@"; do
   case $group in
     fuzz) packages+=(clang libclang-rt-14-dev libomp-dev) ;;
-    python) packages+=(python3-numpy python3-pytest python3-matplotlib gifsicle) ;;
+    python) packages+=(python3-numpy python3-pytest python3-matplotlib gifsicle python3-nbconvert
+                       python3-ipykernel) ;;
     bench) packages+=(python3-scipy octave) ;;
     cluster) packages+=(slurm-wlm munge iproute2); cluster=1 ;;
     *) echo "setup.sh: unknown group $group (fuzz, python, bench, cluster)" >&2; exit 2 ;;

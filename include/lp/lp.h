@@ -55,6 +55,11 @@ typedef struct lp_status {
   char message[1024]; /* what the CLI prints after "lp: error: ", "" when code is 0 */
 } lp_status;
 
+/* The folder of the shipped data (scenarios/, reference/paper_table.csv,
+ * examples/ with the worked example's Tracker export, bench/): beside the
+ * installed library (share/looping-pendulum), or $LP_DATA_DIR. */
+LP_API int lp_data_folder(char *buf, size_t n, lp_status *st);
+
 /* Frees a string returned by the library. */
 LP_API void lp_free(void *p);
 

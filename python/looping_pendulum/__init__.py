@@ -16,6 +16,7 @@ simulation SimulationFailed, each with the CLI's message. The numbers are
 the CLI's (the same code), and Result.write_csv writes the bytes that
 `lp ... --out` writes. Runs release the GIL: threads run models side by side.
 """
+import ctypes
 import json
 import math
 import os
@@ -24,7 +25,7 @@ import numpy as np
 
 from . import _lib
 
-__all__ = ["run", "compare", "sweep", "keys", "load", "load_nodes", "fit", "sensitivity",
+__all__ = ["run", "compare", "sweep", "keys", "data_path", "load", "load_nodes", "fit", "sensitivity",
            "uncertainty", "animate", "Result", "Table", "Fit", "Sensitivity", "Uncertainty",
            "Error", "BadInput", "SimulationFailed", "ToleranceExceeded", "library_version"]
 
@@ -300,6 +301,18 @@ def sweep(vary, model="reduced", preset=None, scenario=None, set=None, tol=None,
         return out
     finally:
         _lib.sweep_job_free(job)
+
+
+def data_path(*parts):
+    """A file of the shipped data: data_path("examples", "fit_tracker.txt") is
+    the worked example's Tracker export, data_path("reference",
+    "paper_table.csv") the report's table (share/looping-pendulum beside the
+    library, or $LP_DATA_DIR)."""
+    buf = ctypes.create_string_buffer(4096)
+    st = _lib.Status()
+    if _lib.data_folder(buf, len(buf), st) != 0:
+        _raise(st)
+    return os.path.join(buf.value.decode(), *parts)
 
 
 def keys():

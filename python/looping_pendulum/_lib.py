@@ -57,6 +57,7 @@ def _fn(name, restype, *argtypes):
 
 
 version = _fn("lp_version", _s)
+data_folder = _fn("lp_data_folder", ctypes.c_int, ctypes.c_char_p, _z, _st)
 free = _fn("lp_free", None, _p)
 config_build = _fn("lp_config_build", _p, _s, _s, _s, _strs, _z, _st)
 config_free = _fn("lp_config_free", None, _p)
