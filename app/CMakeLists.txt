@@ -12,6 +12,9 @@ target_link_libraries(lp PRIVATE lp_experiment lp_runner lp_animate lp_compare l
 if(LP_OPENMP)
   target_link_libraries(lp PRIVATE OpenMP::OpenMP_C)
 endif()
+if(LP_SANITIZE OR LP_FUZZ)
+  target_sources(lp PRIVATE $<TARGET_OBJECTS:lp_lsan_suppressions>)
+endif()
 install(TARGETS lp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # lp(1), from lp's own help (help2man), and the bash completion, which asks

@@ -15,7 +15,7 @@
 #include "bench.h"
 #include "cli_common.h"
 #include "data_dir.h"
-#include "fit.h"
+#include "fit_task.h"
 #include "sweep.h"
 
 typedef struct timing {
@@ -25,94 +25,72 @@ typedef struct timing {
   int ok;
 } timing;
 
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
+/* A fit of one data file as lp fit would set it up, on the experiment with
+ * the chain's N segments, the free keys given. */
+static int prepare_fit(const char *file, lp_model_kind model, const char *const *free, int np,
+                       lp_jac_method jac, int starts, int segments, lp_fit_task_request *rq,
+                       lp_fit_task *task, lp_error *err) {
+  memset(rq, 0, sizeof *rq);
+  static char set[64];
+  snprintf(set, sizeof set, "multibody.segments=%d", segments);
+  if (lp_scenario_request_add_set(&rq->scenario, set, 0, err) != LP_OK)
+    return err->code;
+  rq->model = model;
+  rq->files[rq->nfiles++] = file;
+  for (int j = 0; j < np; j++)
+    rq->free[rq->nfree++] = free[j];
+  rq->data.reading = LP_MEASURE_DROP;
+  rq->jacobian = jac;
+  rq->starts = starts;
+  return lp_fit_task_prepare(rq, task, err);
 }
 
-/* Times `repeats` fits of a dataset, from one start. */
+/* Times `repeats` fits of a dataset, from `starts` starts. */
 static timing time_fit(const char *file, lp_model_kind model, const char *const *free, int np,
                        lp_jac_method jac, int starts, int repeats, int segments) {
   timing t = {0, 0, {0}, 0};
-  static lp_dataset ds;
-  static lp_fit_model fm;
-  lp_data_options o;
-  memset(&o, 0, sizeof o);
-  o.reading = LP_MEASURE_DROP;
+  static lp_fit_task_request rq;
+  static lp_fit_task task;
   lp_error err;
   lp_error_clear(&err);
-  memset(&ds, 0, sizeof ds);
-  if (lp_data_read(&ds, file, &o, &err) != LP_OK)
-    return t;
   double walls[16];
-  for (int r = 0; r < repeats && r < 16; r++) {
-    memset(&fm, 0, sizeof fm);
-    fm.model = model;
-    fm.jac = jac;
-    lp_scenario_default_experiment(&fm.base);
-    lp_reduced_resolve(&fm.base.reduced);
-    fm.base.multibody.segments = segments;
-    fm.data = &ds;
-    for (int j = 0; j < np; j++)
-      lp_fit_param_parse(free[j], &fm.par[fm.np++], &err);
-    if (lp_fit_model_prepare(&fm, &err) != LP_OK)
+  int n = 0;
+  for (; n < repeats && n < 16; n++) {
+    if (prepare_fit(file, model, free, np, jac, starts, segments, &rq, &task, &err) != LP_OK)
       break;
-    lp_fit_options fo;
-    lp_fit_options_default(&fo, model);
-    fo.starts = starts;
-    double theta0[LP_FIT_MAX_PARAMS];
-    for (int j = 0; j < fm.np; j++)
-      theta0[j] = lp_key_get_number(&fm.base, fm.par[j].key);
-    static lp_fit_result res;
     double t0 = lp_bench_now();
-    int rc = lp_fit_run(&fm, theta0, &fo, &res, &err);
-    walls[r] = lp_bench_now() - t0;
+    int rc = lp_fit_task_run(&rq, &task, &err);
+    walls[n] = lp_bench_now() - t0;
     t.ok = rc == LP_OK;
-    t.runs = fm.runs;
-    memcpy(t.value, res.value, sizeof t.value);
-    lp_fit_result_free(&res);
-    lp_fit_model_free(&fm);
+    t.runs = task.fm.runs;
+    memcpy(t.value, task.res.value, sizeof t.value);
+    lp_fit_task_free(&task);
     if (!t.ok)
       break;
   }
-  if (t.ok) {
-    qsort(walls, (size_t)repeats, sizeof *walls, cmp);
-    t.wall = walls[repeats / 2];
-  }
-  lp_dataset_free(&ds);
+  if (t.ok)
+    t.wall = lp_bench_summarize(walls, n).median;
   return t;
 }
 
 /* Seconds for the chain's model values and Jacobian of the report's table. */
 static int time_chain_eval(const char *table, int segments, double *t_values, double *t_jac,
                            lp_error *err) {
-  static lp_dataset ds;
-  static lp_fit_model fm;
-  memset(&ds, 0, sizeof ds);
-  memset(&fm, 0, sizeof fm);
-  lp_data_options o;
-  memset(&o, 0, sizeof o);
-  o.reading = LP_MEASURE_DROP;
-  if (lp_data_read(&ds, table, &o, err) != LP_OK)
-    return err->code;
-  fm.model = LP_MODEL_MULTIBODY;
-  lp_scenario_default_experiment(&fm.base);
-  lp_reduced_resolve(&fm.base.reduced);
-  fm.base.multibody.segments = segments;
-  fm.data = &ds;
-  lp_fit_param_parse("rod.mu=0.02:1.2", &fm.par[fm.np++], err);
-  int rc = lp_fit_model_prepare(&fm, err);
+  static lp_fit_task_request rq;
+  static lp_fit_task task;
+  const char *free[] = {"rod.mu=0.02:1.2"};
+  int rc = prepare_fit(table, LP_MODEL_MULTIBODY, free, 1, LP_JAC_FINITE_DIFFERENCES, 1, segments,
+                       &rq, &task, err);
   double theta = 0.257, v[64], J[64];
   double t0 = lp_bench_now();
   if (rc == LP_OK)
-    rc = lp_fit_model_eval(&fm, &theta, v, NULL, err);
+    rc = lp_fit_model_eval(&task.fm, &theta, v, NULL, err);
   *t_values = lp_bench_now() - t0;
   t0 = lp_bench_now();
   if (rc == LP_OK)
-    rc = lp_fit_model_eval(&fm, &theta, NULL, J, err);
+    rc = lp_fit_model_eval(&task.fm, &theta, NULL, J, err);
   *t_jac = lp_bench_now() - t0;
-  lp_fit_model_free(&fm);
-  lp_dataset_free(&ds);
+  lp_fit_task_free(&task);
   return rc;
 }
 

@@ -83,18 +83,6 @@ static int complete(int argc, char **argv) {
   return 0;
 }
 
-#ifdef LP_WITH_ASAN
-/* LeakSanitizer: the caches that fontconfig, pango and glib keep under
- * PLplot's cairo driver, and the driver PLplot dlopens and never closes, are
- * not leaks of ours (tests/valgrind.supp says the same to valgrind). */
-const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void) {
-  return "leak:libfontconfig.so\nleak:libpango-1.0.so\nleak:libpangoft2-1.0.so\n"
-         "leak:libpangocairo-1.0.so\nleak:libgobject-2.0.so\nleak:libglib-2.0.so\n"
-         "leak:lt__malloc\nleak:libcairo.so\n";
-}
-#endif
-
 static void on_signal(int sig) {
   lp_atomic_abort_all();
   signal(sig, SIG_DFL);

@@ -11,3 +11,6 @@ file(RELATIVE_PATH lp_data_from_lib /p/${CMAKE_INSTALL_LIBDIR} /p/${LP_DATA_INST
 set_source_files_properties(data_dir.c PROPERTIES COMPILE_DEFINITIONS
   "LP_DATA_FROM_BIN=\"${lp_data_from_bin}\";LP_DATA_FROM_LIB=\"${lp_data_from_lib}\"")
 target_link_libraries(lp_core PUBLIC ${CMAKE_DL_LIBS})
+# The programs' LeakSanitizer suppressions, in sanitizer builds (an object
+# library: linked into each program that names it, never into liblp).
+add_library(lp_lsan_suppressions OBJECT lsan_suppressions.c)

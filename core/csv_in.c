@@ -27,26 +27,25 @@ static char *copy(const void *s, size_t n) {
   return d;
 }
 
+int lp_csv_cells_push(char ***cells, size_t *n, size_t *cap, const void *s, size_t len) {
+  if (*n == *cap) {
+    size_t more = *cap ? 2 * *cap : 16;
+    char **grown = realloc(*cells, more * sizeof *grown);
+    if (!grown)
+      return -1;
+    *cells = grown;
+    *cap = more;
+  }
+  if (!((*cells)[*n] = copy(s ? s : "", s ? len : 0)))
+    return -1;
+  (*n)++;
+  return 0;
+}
+
 static void on_field(void *s, size_t len, void *data) {
   reader *r = data;
-  if (r->err->code)
-    return;
-  if (r->field >= r->row_cap) {
-    size_t cap = r->row_cap ? 2 * r->row_cap : 32;
-    char **row = realloc(r->row, cap * sizeof *row);
-    if (!row) {
-      lp_fail(r->err, LP_BAD_INPUT, "%s: out of memory", r->path);
-      return;
-    }
-    r->row = row;
-    r->row_cap = cap;
-  }
-  r->row[r->field] = copy(s ? s : "", s ? len : 0);
-  if (!r->row[r->field]) {
+  if (!r->err->code && lp_csv_cells_push(&r->row, &r->field, &r->row_cap, s, len) != 0)
     lp_fail(r->err, LP_BAD_INPUT, "%s: out of memory", r->path);
-    return;
-  }
-  r->field++;
 }
 
 static void drop_row(reader *r) {
@@ -100,28 +99,11 @@ int lp_csv_table_read(lp_csv_table *t, const char *path, int missing_ok, lp_erro
   memset(t, 0, sizeof *t);
   if (missing_ok && access(path, F_OK) != 0 && errno == ENOENT)
     return LP_OK;
-  FILE *fp = lp_text_open(path, err);
-  if (!fp)
-    return err->code;
-  struct csv_parser p;
-  if (csv_init(&p, CSV_STRICT | CSV_STRICT_FINI) != 0) {
-    fclose(fp);
-    return lp_fail(err, LP_BAD_INPUT, "%s: cannot start the CSV parser", path);
-  }
   reader r = {t, path, err, 1, 0, 0, NULL, 0};
-  char buf[65536];
-  size_t n, text_line = 1;
-  while (!err->code && (n = fread(buf, 1, sizeof buf, fp)) > 0)
-    if (lp_text_check(path, buf, n, &text_line, err) == LP_OK &&
-        csv_parse(&p, buf, n, on_field, on_row, &r) != n)
-      lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed CSV: %s", path, r.line,
-              csv_strerror(csv_error(&p)));
-  if (!err->code && csv_fini(&p, on_field, on_row, &r) != 0)
-    lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed CSV (unterminated quoted field)", path, r.line);
+  size_t line;
+  lp_csv_parse_file(path, 0, 0, NULL, on_field, on_row, &r, &line, err);
   drop_row(&r);
   free(r.row);
-  csv_free(&p);
-  fclose(fp);
   if (err->code) {
     lp_csv_table_free(t);
     return err->code;
@@ -152,23 +134,8 @@ typedef struct record_reader {
 
 static void record_field(void *s, size_t len, void *data) {
   record_reader *r = data;
-  if (r->err->code)
-    return;
-  if (r->ncells == r->cap) {
-    size_t cap = r->cap ? 2 * r->cap : 16;
-    char **cells = realloc(r->cells, cap * sizeof *cells);
-    if (!cells) {
-      lp_fail(r->err, LP_BAD_INPUT, "%s: out of memory", r->path);
-      return;
-    }
-    r->cells = cells;
-    r->cap = cap;
-  }
-  if (!(r->cells[r->ncells] = copy(s ? s : "", s ? len : 0))) {
+  if (!r->err->code && lp_csv_cells_push(&r->cells, &r->ncells, &r->cap, s, len) != 0)
     lp_fail(r->err, LP_BAD_INPUT, "%s: out of memory", r->path);
-    return;
-  }
-  r->ncells++;
 }
 
 static void record_end(int c, void *data) {
@@ -204,40 +171,15 @@ static int blank(unsigned char c) { return c == ' ' || c == '\t'; }
 
 int lp_csv_records_read(lp_csv_records *out, const char *path, unsigned char delim, lp_error *err) {
   memset(out, 0, sizeof *out);
-  FILE *fp = lp_text_open(path, err);
-  if (!fp)
-    return err->code;
-  struct csv_parser p;
-  if (csv_init(&p, CSV_STRICT | CSV_STRICT_FINI) != 0) {
-    fclose(fp);
-    return lp_fail(err, LP_BAD_INPUT, "%s: cannot start the CSV parser", path);
-  }
-  csv_set_delim(&p, delim);
-  csv_set_space_func(&p, delim == '\t' ? blank_not_tab : delim == ' ' ? blank_not_space : blank);
   record_reader r = {out, path, err, 0, NULL, 0, 0};
-  char *line = NULL;
-  size_t cap = 0;
-  ssize_t len;
-  /* One line at a time, so that each record is tagged with the line it ends on. */
-  while (!err->code && (len = getline(&line, &cap, fp)) > 0) {
-    r.line++;
-    size_t text_line = r.line;
-    if (lp_text_check(path, line, (size_t)len, &text_line, err) != LP_OK)
-      break;
-    if (csv_parse(&p, line, (size_t)len, record_field, record_end, &r) != (size_t)len)
-      lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed line: %s", path, r.line,
-              csv_strerror(csv_error(&p)));
-  }
-  if (!err->code && ferror(fp))
-    lp_fail(err, LP_BAD_INPUT, "%s: read error", path);
-  if (!err->code && csv_fini(&p, record_field, record_end, &r) != 0)
-    lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed line (unterminated quoted field)", path, r.line);
+  lp_csv_parse_file(path, 0, delim,
+                    delim == '\t'  ? blank_not_tab
+                    : delim == ' ' ? blank_not_space
+                                   : blank,
+                    record_field, record_end, &r, &r.line, err);
   for (size_t i = 0; i < r.ncells; i++)
     free(r.cells[i]);
   free(r.cells);
-  free(line);
-  csv_free(&p);
-  fclose(fp);
   if (err->code) {
     lp_csv_records_free(out);
     return err->code;
@@ -253,4 +195,42 @@ void lp_csv_records_free(lp_csv_records *r) {
   }
   free(r->rec);
   memset(r, 0, sizeof *r);
+}
+
+int lp_csv_parse_file(const char *path, int options, unsigned char delim,
+                      int (*space)(unsigned char), void (*on_field)(void *, size_t, void *),
+                      void (*on_row)(int, void *), void *user, size_t *line, lp_error *err) {
+  *line = 0;
+  FILE *fp = lp_text_open(path, err);
+  if (!fp)
+    return err->code;
+  struct csv_parser p;
+  if (csv_init(&p, (unsigned char)(CSV_STRICT | CSV_STRICT_FINI | options)) != 0) {
+    fclose(fp);
+    return lp_fail(err, LP_BAD_INPUT, "%s: cannot start the CSV parser", path);
+  }
+  if (delim)
+    csv_set_delim(&p, delim);
+  if (space)
+    csv_set_space_func(&p, space);
+  char *text = NULL;
+  size_t cap = 0;
+  ssize_t len;
+  /* One line at a time, so that each callback knows the line it is on. */
+  while (!err->code && (len = getline(&text, &cap, fp)) > 0) {
+    size_t next = ++*line;
+    if (lp_text_check(path, text, (size_t)len, &next, err) != LP_OK)
+      break;
+    if (csv_parse(&p, text, (size_t)len, on_field, on_row, user) != (size_t)len)
+      lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed CSV: %s", path, *line,
+              csv_strerror(csv_error(&p)));
+  }
+  if (!err->code && ferror(fp))
+    lp_fail(err, LP_BAD_INPUT, "%s: read error", path);
+  if (!err->code && csv_fini(&p, on_field, on_row, user) != 0)
+    lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed CSV (unterminated quoted field)", path, *line);
+  free(text);
+  csv_free(&p);
+  fclose(fp);
+  return err->code;
 }

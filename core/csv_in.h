@@ -38,6 +38,20 @@ typedef struct lp_csv_records {
 } lp_csv_records;
 
 int lp_csv_records_read(lp_csv_records *out, const char *path, unsigned char delim, lp_error *err);
+
+/* Appends a copy of a field libcsv hands over (len bytes at s; NULL: an
+ * empty field) to the row *cells of *n cells and room for *cap, growing it;
+ * -1 when out of memory. */
+int lp_csv_cells_push(char ***cells, size_t *n, size_t *cap, const void *s, size_t len);
+
+/* A user's CSV file through libcsv (csv_init's options; delim and space as
+ * csv_set_delim and csv_set_space_func take them, 0 and NULL for the
+ * defaults), one line at a time past a byte-order mark, *line the line
+ * being parsed (1-based) when a callback runs. Code 2 naming the file and
+ * line of a malformed record, a NUL byte or a read error. */
+int lp_csv_parse_file(const char *path, int options, unsigned char delim,
+                      int (*space)(unsigned char), void (*on_field)(void *, size_t, void *),
+                      void (*on_row)(int, void *), void *user, size_t *line, lp_error *err);
 void lp_csv_records_free(lp_csv_records *r);
 
 #endif

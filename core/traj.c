@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "atomic_file.h"
-#include "text_file.h"
+#include "csv_in.h"
 
 const char *const lp_required_columns[LP_NREQUIRED] = {
     "t",     "heavy_y",   "heavy_vy",    "light_x",    "light_y",
@@ -226,29 +226,9 @@ int lp_traj_read_csv(lp_traj *tr, const char *path, lp_error *err) {
 int lp_table_read_csv(lp_traj *tr, const char *path, const char *const *required, size_t nrequired,
                       const char *increasing, lp_error *err) {
   memset(tr, 0, sizeof *tr);
-  FILE *fp = lp_text_open(path, err);
-  if (!fp)
-    return err->code;
-  struct csv_parser p;
-  if (csv_init(&p, CSV_STRICT | CSV_APPEND_NULL | CSV_STRICT_FINI) != 0) {
-    fclose(fp);
-    return lp_fail(err, LP_BAD_INPUT, "%s: cannot start the CSV parser", path);
-  }
   reader rd = {tr, path, err, required, nrequired, increasing, 1, 0, NULL, 0};
-  char buf[65536];
-  size_t n, text_line = 1;
-  while (err->code == LP_OK && (n = fread(buf, 1, sizeof buf, fp)) > 0) {
-    if (lp_text_check(path, buf, n, &text_line, err) == LP_OK &&
-        csv_parse(&p, buf, n, on_field, on_row, &rd) != n)
-      lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed CSV: %s", path, rd.line,
-              csv_strerror(csv_error(&p)));
-  }
-  if (err->code == LP_OK && ferror(fp))
-    lp_fail(err, LP_BAD_INPUT, "%s: read error", path);
-  if (err->code == LP_OK && csv_fini(&p, on_field, on_row, &rd) != 0)
-    lp_fail(err, LP_BAD_INPUT, "%s:%zu: malformed CSV (unterminated quoted field)", path, rd.line);
-  csv_free(&p);
-  fclose(fp);
+  size_t line;
+  lp_csv_parse_file(path, CSV_APPEND_NULL, 0, NULL, on_field, on_row, &rd, &line, err);
   free(rd.row);
   if (err->code == LP_OK && !rd.header_done)
     lp_fail(err, LP_BAD_INPUT, "%s: empty file (no header row)", path);

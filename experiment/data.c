@@ -14,15 +14,50 @@
 #include "text_file.h"
 #include "traj.h"
 
+int lp_data_reserve(void **items, size_t *cap, size_t n, size_t size, lp_error *err) {
+  if (n < *cap)
+    return LP_OK;
+  size_t more = *cap ? 2 * *cap : 64;
+  void *grown = realloc(*items, more * size);
+  if (!grown)
+    return lp_fail(err, LP_BAD_INPUT, "out of memory reading the data");
+  *items = grown;
+  *cap = more;
+  return LP_OK;
+}
+
+int lp_data_header(const lp_dataset *ds, const lp_csv_records *recs, int file,
+                   const lp_csv_record **header, lp_error *err) {
+  const char *path = ds->files[file];
+  if (recs->n < 2)
+    return lp_fail(err, LP_BAD_INPUT, "%s: no data rows after the header", path);
+  const lp_csv_record *h = *header = &recs->rec[0];
+  if (h->ncells > LP_DATA_MAX_COLUMNS)
+    return lp_fail(err, LP_BAD_INPUT, "%s:%zu: more than %d columns", path, h->line,
+                   LP_DATA_MAX_COLUMNS);
+  for (size_t c = 0; c < h->ncells; c++)
+    for (size_t o = 0; o < c; o++)
+      if (h->cells[c][0] && strcmp(h->cells[o], h->cells[c]) == 0)
+        return lp_fail(err, LP_BAD_INPUT, "%s:%zu: column '%s' appears twice", path, h->line,
+                       h->cells[c]);
+  return LP_OK;
+}
+
+int lp_data_row_time(const char *path, const lp_csv_record *row, int decimal_comma, double *t_prev,
+                     double *t, lp_error *err) {
+  if (lp_data_number(row->cells[0], decimal_comma, t) != 0)
+    return lp_fail(err, LP_BAD_INPUT, "%s:%zu: column t: '%s' is not a number", path, row->line,
+                   row->cells[0]);
+  if (!(*t > *t_prev))
+    return lp_fail(err, LP_BAD_INPUT, "%s:%zu: t %.12g is not after the previous row's %.12g", path,
+                   row->line, *t, *t_prev);
+  *t_prev = *t;
+  return LP_OK;
+}
+
 int lp_data_add(lp_dataset *ds, const lp_datum *d, lp_error *err) {
-  if (ds->n == ds->cap) {
-    size_t cap = ds->cap ? 2 * ds->cap : 256;
-    lp_datum *grown = realloc(ds->d, cap * sizeof *grown);
-    if (!grown)
-      return lp_fail(err, LP_BAD_INPUT, "out of memory reading the data");
-    ds->d = grown;
-    ds->cap = cap;
-  }
+  if (lp_data_reserve((void **)&ds->d, &ds->cap, ds->n, sizeof *ds->d, err) != LP_OK)
+    return err->code;
   ds->d[ds->n++] = *d;
   if ((d->kind == LP_MEASURE_COLUMN || d->kind == LP_MEASURE_HEAVY_Y_ROD) && d->t > ds->t_max)
     ds->t_max = d->t;

@@ -94,12 +94,23 @@ void lp_dataset_free(lp_dataset *ds);
 
 /* ---------- shared by the readers ---------- */
 typedef struct lp_csv_records lp_csv_records;
+struct lp_csv_record;
 int lp_data_read_trajectory(lp_dataset *ds, const lp_csv_records *recs, int file,
                             const lp_data_options *opt, lp_error *err);
 int lp_data_read_tracker(lp_dataset *ds, const lp_csv_records *recs, int file, lp_data_options *opt,
                          lp_error *err);
 int lp_data_read_drop_table(lp_dataset *ds, const lp_csv_records *recs, int file,
                             const lp_data_options *opt, lp_error *err);
+#define LP_DATA_MAX_COLUMNS 64
+/* A table's header (its first record), checked: data rows follow, at most
+ * LP_DATA_MAX_COLUMNS columns, no named column twice. */
+int lp_data_header(const lp_dataset *ds, const lp_csv_records *recs, int file,
+                   const struct lp_csv_record **header, lp_error *err);
+/* A row's time in its first cell, after the previous row's *t_prev. */
+int lp_data_row_time(const char *path, const struct lp_csv_record *row, int decimal_comma,
+                     double *t_prev, double *t, lp_error *err);
+/* Room for one more of an array's items (size bytes each), grown by doubling. */
+int lp_data_reserve(void **items, size_t *cap, size_t n, size_t size, lp_error *err);
 /* Appends a datum (copies it). */
 int lp_data_add(lp_dataset *ds, const lp_datum *d, lp_error *err);
 /* A cell as a finite number; 1 if empty (no value), 0 if read, -1 if not a

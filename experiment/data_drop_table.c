@@ -17,17 +17,11 @@
 #include "csv_in.h"
 #include "data.h"
 
-#define MAX_COLS 64
+#define MAX_COLS LP_DATA_MAX_COLUMNS
 
 static int add_group(lp_dataset *ds, double ratio, int file, int line, lp_error *err) {
-  if (ds->ngroups == ds->gcap) {
-    size_t cap = ds->gcap ? 2 * ds->gcap : 16;
-    lp_data_group *g = realloc(ds->groups, cap * sizeof *g);
-    if (!g)
-      return lp_fail(err, LP_BAD_INPUT, "out of memory reading the data");
-    ds->groups = g;
-    ds->gcap = cap;
-  }
+  if (lp_data_reserve((void **)&ds->groups, &ds->gcap, ds->ngroups, sizeof *ds->groups, err))
+    return err->code;
   ds->groups[ds->ngroups++] = (lp_data_group){ratio, file, line};
   return LP_OK;
 }
@@ -35,18 +29,13 @@ static int add_group(lp_dataset *ds, double ratio, int file, int line, lp_error 
 int lp_data_read_drop_table(lp_dataset *ds, const lp_csv_records *recs, int file,
                             const lp_data_options *opt, lp_error *err) {
   const char *path = ds->files[file];
-  if (recs->n < 2)
-    return lp_fail(err, LP_BAD_INPUT, "%s: no data rows after the header", path);
-  const lp_csv_record *h = &recs->rec[0];
-  if (h->ncells > MAX_COLS)
-    return lp_fail(err, LP_BAD_INPUT, "%s:%zu: more than %d columns", path, h->line, MAX_COLS);
+  const lp_csv_record *h;
+  if (lp_data_header(ds, recs, file, &h, err) != LP_OK)
+    return err->code;
   int c_ratio = -1, c_sigma = -1, c_drop = -1, c_depth = -1;
   int trials[MAX_COLS], ntrials = 0;
   for (size_t c = 0; c < h->ncells; c++) {
     const char *nm = h->cells[c];
-    for (size_t o = 0; o < c; o++)
-      if (nm[0] && strcmp(h->cells[o], nm) == 0)
-        return lp_fail(err, LP_BAD_INPUT, "%s:%zu: column '%s' appears twice", path, h->line, nm);
     if (strcmp(nm, "mass_ratio") == 0)
       c_ratio = (int)c;
     else if (strcmp(nm, "sigma") == 0)

@@ -128,13 +128,8 @@ int lp_data_read_tracker(lp_dataset *ds, const lp_csv_records *recs, int file, l
       return lp_fail(err, LP_BAD_INPUT, "%s:%zu: row has %zu fields, the header has %zu", path,
                      row->line, row->ncells, ncols);
     double t;
-    if (lp_data_number(row->cells[0], decimal_comma, &t) != 0)
-      return lp_fail(err, LP_BAD_INPUT, "%s:%zu: column t: '%s' is not a number", path, row->line,
-                     row->cells[0]);
-    if (!(t > t_prev))
-      return lp_fail(err, LP_BAD_INPUT, "%s:%zu: t %.12g is not after the previous row's %.12g",
-                     path, row->line, t, t_prev);
-    t_prev = t;
+    if (lp_data_row_time(path, row, decimal_comma, &t_prev, &t, err) != LP_OK)
+      return err->code;
     for (int i = 0; i < nt; i++) {
       double v[2];
       int got[2] = {1, 1};

@@ -9,16 +9,14 @@
 #include "csv_in.h"
 #include "data.h"
 
-#define MAX_COLS 64
+#define MAX_COLS LP_DATA_MAX_COLUMNS
 
 int lp_data_read_trajectory(lp_dataset *ds, const lp_csv_records *recs, int file,
                             const lp_data_options *opt, lp_error *err) {
   const char *path = ds->files[file];
-  if (recs->n < 2)
-    return lp_fail(err, LP_BAD_INPUT, "%s: no data rows after the header", path);
-  const lp_csv_record *h = &recs->rec[0];
-  if (h->ncells > MAX_COLS)
-    return lp_fail(err, LP_BAD_INPUT, "%s:%zu: more than %d columns", path, h->line, MAX_COLS);
+  const lp_csv_record *h;
+  if (lp_data_header(ds, recs, file, &h, err) != LP_OK)
+    return err->code;
   /* sigma_of[c]: the column holding c's sigma, or -1; measured[c]: c is a value */
   int sigma_of[MAX_COLS], measured[MAX_COLS];
   for (size_t c = 0; c < h->ncells; c++) {
@@ -31,9 +29,6 @@ int lp_data_read_trajectory(lp_dataset *ds, const lp_csv_records *recs, int file
       return lp_fail(err, LP_BAD_INPUT, "%s:%zu: column %zu has no name", path, h->line, c + 1);
     if (strlen(name) >= sizeof ds->d[0].column)
       return lp_fail(err, LP_BAD_INPUT, "%s:%zu: column name '%s' too long", path, h->line, name);
-    for (size_t o = 0; o < c; o++)
-      if (strcmp(h->cells[o], name) == 0)
-        return lp_fail(err, LP_BAD_INPUT, "%s:%zu: column '%s' appears twice", path, h->line, name);
     size_t len = strlen(name);
     const char *suffix = "_sigma";
     if (len > 6 && strcmp(name + len - 6, suffix) == 0) {
@@ -65,13 +60,8 @@ int lp_data_read_trajectory(lp_dataset *ds, const lp_csv_records *recs, int file
       return lp_fail(err, LP_BAD_INPUT, "%s:%zu: row has %zu fields, the header has %zu", path,
                      row->line, row->ncells, h->ncells);
     double t;
-    if (lp_data_number(row->cells[0], 0, &t) != 0)
-      return lp_fail(err, LP_BAD_INPUT, "%s:%zu: column t: '%s' is not a number", path, row->line,
-                     row->cells[0]);
-    if (!(t > t_prev))
-      return lp_fail(err, LP_BAD_INPUT, "%s:%zu: t %.12g is not after the previous row's %.12g",
-                     path, row->line, t, t_prev);
-    t_prev = t;
+    if (lp_data_row_time(path, row, 0, &t_prev, &t, err) != LP_OK)
+      return err->code;
     for (size_t c = 1; c < h->ncells; c++) {
       if (!measured[c])
         continue;

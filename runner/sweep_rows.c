@@ -5,17 +5,8 @@
 #include <string.h>
 #include <sys/types.h>
 
+#include "csv_in.h"
 #include "csv_out.h"
-
-static char *copy(const void *s, size_t n) {
-  char *d = malloc(n + 1);
-  if (d) {
-    if (n)
-      memcpy(d, s, n);
-    d[n] = '\0';
-  }
-  return d;
-}
 
 void lp_row_free(char **cells, size_t n) {
   if (!cells)
@@ -28,23 +19,8 @@ void lp_row_free(char **cells, size_t n) {
 static void on_field(void *s, size_t len, void *data) {
   lp_row_reader *r = data;
   r->row_ended_at_newline = 0;
-  if (r->err->code)
-    return;
-  if (r->nfields == r->fields_cap) {
-    size_t cap = r->fields_cap ? 2 * r->fields_cap : 32;
-    char **f = realloc(r->fields, cap * sizeof *f);
-    if (!f) {
-      lp_fail(r->err, LP_BAD_INPUT, "%s: out of memory", r->path);
-      return;
-    }
-    r->fields = f;
-    r->fields_cap = cap;
-  }
-  if (!(r->fields[r->nfields] = copy(s ? s : "", s ? len : 0))) {
+  if (!r->err->code && lp_csv_cells_push(&r->fields, &r->nfields, &r->fields_cap, s, len) != 0)
     lp_fail(r->err, LP_BAD_INPUT, "%s: out of memory", r->path);
-    return;
-  }
-  r->nfields++;
 }
 
 static void on_row(int c, void *data) {

@@ -74,6 +74,42 @@ static int copy_file(const char *from, const char *to, lp_error *err) {
   return bad ? lp_fail(err, LP_BAD_INPUT, "%s: cannot copy %s to it", to, from) : LP_OK;
 }
 
+/* Opens a journal or partial output of this sweep (a missing one has no
+ * rows) and reads its header, which must be this sweep's; *got is 1 while
+ * rows may follow. */
+static int open_rows_of(const lp_sweep *sw, const char *path, lp_row_reader *r, int *got,
+                        lp_error *err) {
+  *got = 0;
+  if (lp_row_open(r, path, 1, 1, err) != LP_OK)
+    return err->code;
+  char **cells;
+  size_t n;
+  int rc = LP_OK;
+  *got = lp_row_next(r, &cells, &n);
+  if (*got == 1 && !lp_sweep_same_header(cells, n, sw->header, sw->ncols))
+    rc = lp_fail(err, LP_BAD_INPUT, "%s: its columns are not this sweep's; cannot resume from it",
+                 path);
+  if (*got == 1)
+    lp_row_free(cells, n);
+  if (*got < 0)
+    rc = *got;
+  return rc;
+}
+
+/* Closes what open_rows_of opened; with trim, cuts a last row cut short
+ * (appends follow). got: the last lp_row_next's answer. */
+static int close_rows_of(lp_row_reader *r, const char *path, int rc, int got, int trim,
+                         lp_error *err) {
+  if (rc == LP_OK && got < 0)
+    rc = got;
+  long long end = r->end;
+  int exists = r->fp != NULL;
+  lp_row_close(r);
+  if (rc == LP_OK && exists && trim)
+    rc = truncate_to(path, end, err);
+  return rc;
+}
+
 /* The partial output of an earlier run: a prefix of the shard in point order.
  * Sets *prefix to its row count and *failed to its failed points; cuts a
  * last row cut short if trim. */
@@ -81,17 +117,9 @@ static int scan_prefix(const lp_sweep *sw, const lp_shard *sh, const char *path,
                        size_t *prefix, size_t *failed, lp_error *err) {
   lp_row_reader r;
   *prefix = *failed = 0;
-  if (lp_row_open(&r, path, 1, 1, err) != LP_OK)
-    return err->code;
   char **cells;
   size_t n;
-  int got = lp_row_next(&r, &cells, &n), rc = LP_OK;
-  if (got == 1 && !lp_sweep_same_header(cells, n, sw->header, sw->ncols))
-    rc = lp_fail(err, LP_BAD_INPUT, "%s: its columns are not this sweep's; cannot resume from it",
-                 path);
-  lp_row_free(cells, n);
-  if (got < 0)
-    rc = got;
+  int got, rc = open_rows_of(sw, path, &r, &got, err);
   while (rc == LP_OK && got == 1 && (got = lp_row_next(&r, &cells, &n)) == 1) {
     size_t i;
     rc = lp_sweep_row_point(&r, cells, n, sw->ncols, sw->npoints, &i, err);
@@ -106,14 +134,7 @@ static int scan_prefix(const lp_sweep *sw, const lp_shard *sh, const char *path,
     }
     lp_row_free(cells, n);
   }
-  if (rc == LP_OK && got < 0)
-    rc = got;
-  long long end = r.end;
-  int exists = r.fp != NULL;
-  lp_row_close(&r);
-  if (rc == LP_OK && exists && trim)
-    rc = truncate_to(path, end, err);
-  return rc;
+  return close_rows_of(&r, path, rc, got, trim, err);
 }
 
 /* The reorder buffer: done rows not yet in the output, slot[p % cap]. */
@@ -127,19 +148,11 @@ static int scan_journal(const lp_sweep *sw, const lp_shard *sh, const char *path
                         size_t window, reorder *buf, size_t *loaded, lp_error *err) {
   lp_row_reader r;
   *loaded = 0;
-  if (lp_row_open(&r, path, 1, 1, err) != LP_OK)
-    return err->code;
   char ***rows = NULL; /* by p - prefix while the span is unknown */
   size_t span = 0;
   char **cells;
   size_t n;
-  int got = lp_row_next(&r, &cells, &n), rc = LP_OK;
-  if (got == 1 && !lp_sweep_same_header(cells, n, sw->header, sw->ncols))
-    rc = lp_fail(err, LP_BAD_INPUT, "%s: its columns are not this sweep's; cannot resume from it",
-                 path);
-  lp_row_free(cells, n);
-  if (got < 0)
-    rc = got;
+  int got, rc = open_rows_of(sw, path, &r, &got, err);
   while (rc == LP_OK && got == 1 && (got = lp_row_next(&r, &cells, &n)) == 1) {
     size_t i, p;
     rc = lp_sweep_row_point(&r, cells, n, sw->ncols, sw->npoints, &i, err);
@@ -165,13 +178,7 @@ static int scan_journal(const lp_sweep *sw, const lp_shard *sh, const char *path
     }
     lp_row_free(cells, n);
   }
-  if (rc == LP_OK && got < 0)
-    rc = got;
-  long long end = r.end;
-  int exists = r.fp != NULL;
-  lp_row_close(&r);
-  if (rc == LP_OK && exists)
-    rc = truncate_to(path, end, err);
+  rc = close_rows_of(&r, path, rc, got, 1, err);
   size_t last = 0; /* one past the furthest row loaded */
   for (size_t k = 0; k < span; k++)
     if (rows[k])

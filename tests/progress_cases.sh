@@ -31,7 +31,8 @@ if command -v script > /dev/null; then
   grep -q $'\r'"$label" tty.txt || fail "no progress line on a terminal: $(tr '\r' '|' < tty.txt | head -c 300)"
   rm -rf u s.csv st b
   script -qec "$quoted --quiet > /dev/null" /dev/null > quiet.txt 2>&1 || fail "--quiet: exit $?"
-  if grep -q $'\r' quiet.txt; then
+  # A terminal ends its lines with CR LF; a redrawn line is a CR not before LF.
+  if perl -0777 -ne 'exit(/\r(?!\n)/ ? 0 : 1)' quiet.txt; then
     fail "--quiet still draws: $(tr '\r' '|' < quiet.txt | head -c 300)"
   fi
   echo "ok   on a terminal: a progress line; --quiet: none"
