@@ -322,20 +322,19 @@ int lp_anim_prepare(lp_anim *a, const lp_anim_run *runs, size_t nruns, const lp_
 /* ---------- drawing ---------- */
 
 static void allocate_palette(gdImagePtr im) {
+  /* clang-format off */
   static const int rgb[LP_ANIM_NCOLORS][3] = {
-      [LP_ANIM_BACKGROUND] = {255, 255, 255},
-      [LP_ANIM_TEXT] = {20, 20, 20},
-      [LP_ANIM_ROD] = {150, 150, 150},
-      [LP_ANIM_ROD_EDGE] = {70, 70, 70},
-      [LP_ANIM_INSET_BACKGROUND] = {244, 244, 240},
-      [LP_ANIM_FRAME] = {120, 120, 120},
-      [LP_ANIM_RUN0_STRING] = {31, 95, 191},
-      [LP_ANIM_RUN0_TRACE] = {165, 195, 238},
+      [LP_ANIM_BACKGROUND] = {255, 255, 255}, [LP_ANIM_TEXT] = {20, 20, 20},
+      [LP_ANIM_ROD] = {150, 150, 150}, [LP_ANIM_ROD_EDGE] = {70, 70, 70},
+      [LP_ANIM_INSET_BACKGROUND] = {244, 244, 240}, [LP_ANIM_FRAME] = {120, 120, 120},
+      /* each run's string, trace and bob */
+      [LP_ANIM_RUN0_STRING] = {31, 95, 191}, [LP_ANIM_RUN0_TRACE] = {165, 195, 238},
       [LP_ANIM_RUN0_BOB] = {15, 50, 130},
-      [LP_ANIM_RUN1_STRING] = {208, 64, 32},
-      [LP_ANIM_RUN1_TRACE] = {242, 185, 165},
+      [LP_ANIM_RUN1_STRING] = {208, 64, 32}, [LP_ANIM_RUN1_TRACE] = {242, 185, 165},
       [LP_ANIM_RUN1_BOB] = {140, 35, 15},
   };
+  /* clang-format on */
+
   for (int c = 0; c < LP_ANIM_NCOLORS; c++)
     gdImageColorAllocate(im, rgb[c][0], rgb[c][1], rgb[c][2]);
 }
@@ -515,6 +514,8 @@ int lp_anim_write_gif(const lp_anim *a, const char *path, lp_error *err) {
   return lp_atomic_commit(&f, err);
 }
 
+static void write_png(const void *im, FILE *fp) { gdImagePng((gdImagePtr)im, fp); }
+
 int lp_anim_write_png(const lp_anim *a, double t, const char *path, lp_error *err) {
   double k = round((t - a->t0) / a->frame_dt);
   if (!(k >= 0))
@@ -524,12 +525,7 @@ int lp_anim_write_png(const lp_anim *a, double t, const char *path, lp_error *er
   gdImagePtr im = lp_anim_render(a, (size_t)k);
   if (!im)
     return lp_fail(err, LP_SIM_FAILED, "%s: out of memory drawing the frame", path);
-  lp_atomic_file f;
-  if (lp_atomic_open(&f, path, err) != LP_OK) {
-    gdImageDestroy(im);
-    return err->code;
-  }
-  gdImagePng(im, f.fp);
+  int rc = lp_atomic_write(path, write_png, im, err);
   gdImageDestroy(im);
-  return lp_atomic_commit(&f, err);
+  return rc;
 }

@@ -4,36 +4,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The scenario options every model-running command shares. */
-static int add_set(void *req, const char *value, lp_error *err);
-
-static const lp_opt scenario_opts[] = {
-    {.name = "--scenario",
-     .kind = LP_OPT_TEXT,
-     .value = "FILE",
-     .help = "scenario file (INI) over the built-in base",
-     .fallback = "the command's built-in setup",
-     .at = offsetof(lp_scenario_request, scenario_path)},
-    {.name = "--preset",
-     .kind = LP_OPT_TEXT,
-     .value = "PRESET",
-     .help = "the reduced model's preset (reduced.preset; see lp keys)",
-     .fallback = "the scenario's",
-     .at = offsetof(lp_scenario_request, preset)},
-    {.name = "--set",
-     .kind = LP_OPT_CALL,
-     .value = "SECTION.KEY=VALUE",
-     .help = "override any scenario key, in order, after the file and the preset (repeatable)",
-     .call = add_set},
-};
-enum { NSCENARIO_OPTS = sizeof scenario_opts / sizeof scenario_opts[0] };
-
 /* --set records its argument's place on the command line, for messages. */
 static int set_position;
 
-static int add_set(void *req, const char *value, lp_error *err) {
+int lp_cli_add_set(void *req, const char *value, lp_error *err) {
   return lp_scenario_request_add_set(req, value, set_position, err);
 }
+
+enum { NSCENARIO_OPTS = 3 };
 
 static void *field(void *opts, size_t at) { return (char *)opts + at; }
 
@@ -47,8 +25,8 @@ static const lp_opt *find(const lp_command *cmd, const char *name, int *scenario
     if (strcmp(cmd->opts[k].name, name) == 0)
       return *scenario = 0, &cmd->opts[k];
   for (size_t k = first_scenario_opt(cmd); k < NSCENARIO_OPTS; k++)
-    if (strcmp(scenario_opts[k].name, name) == 0)
-      return *scenario = 1, &scenario_opts[k];
+    if (strcmp(lp_cli_scenario_options[k].name, name) == 0)
+      return *scenario = 1, &lp_cli_scenario_options[k];
   return NULL;
 }
 
@@ -93,7 +71,7 @@ static int unknown_option(const lp_command *cmd, const char *a, lp_error *err) {
   for (size_t k = 0; k < cmd->nopts && n < 120; k++)
     names[n++] = cmd->opts[k].name;
   for (size_t k = first_scenario_opt(cmd); k < NSCENARIO_OPTS; k++)
-    names[n++] = scenario_opts[k].name;
+    names[n++] = lp_cli_scenario_options[k].name;
   names[n++] = "--help";
   const char *near = lp_cli_nearest(a, names, n);
   if (near)
@@ -312,7 +290,7 @@ void lp_cli_print_help(const lp_command *cmd, FILE *out) {
   if (first_scenario_opt(cmd) < NSCENARIO_OPTS)
     fprintf(out, "\nscenario options:\n");
   for (size_t k = first_scenario_opt(cmd); k < NSCENARIO_OPTS; k++)
-    print_opt(&scenario_opts[k], out);
+    print_opt(&lp_cli_scenario_options[k], out);
   fprintf(out, "\n  -h, --help                  this help\n\nExit codes: 0 success, 1 a "
                "comparison exceeded a --tol tolerance, 2 bad input,\n3 the simulation failed.\n");
 }
@@ -341,7 +319,7 @@ void lp_cli_print_completion(const lp_command *cmd, FILE *out) {
   for (size_t k = 0; k < cmd->nopts; k++)
     completion_line(&cmd->opts[k], out);
   if (cmd->flags & LP_CMD_SCENARIO) {
-    completion_line(&scenario_opts[0], out);
+    completion_line(&lp_cli_scenario_options[0], out);
     const lp_key_def *preset = lp_key_find("reduced", "preset", NULL);
     fprintf(out, "--preset choice");
     for (int i = 0; preset && preset->choices[i]; i++)

@@ -64,6 +64,12 @@ typedef struct lp_command {
   int (*run)(void *opts, lp_error *err);
 } lp_command;
 
+/* The scenario options (--scenario, --preset, --set; in commands.c with
+ * every other option), and --set's parser, which records the argument's
+ * place on the command line for messages. */
+extern const lp_opt lp_cli_scenario_options[3];
+int lp_cli_add_set(void *request, const char *value, lp_error *err);
+
 /* Parses argv[first..argc) into opts (already initialised). position0 is
  * argv[first]'s place on the whole command line (lp = 0), for messages that
  * name a --set argument. Returns LP_OK, LP_BAD_INPUT with err set, or

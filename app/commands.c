@@ -12,6 +12,28 @@
  * option's .at names. */
 const char *const lp_cli_model_sets[] = {"reduced", "multibody", "both", NULL};
 
+/* The scenario options every model-running command shares (LP_CMD_SCENARIO;
+ * --set alone with LP_CMD_SETS), into its lp_scenario_request. */
+const lp_opt lp_cli_scenario_options[3] = {
+    {.name = "--scenario",
+     .kind = LP_OPT_TEXT,
+     .value = "FILE",
+     .help = "scenario file (INI) over the built-in base",
+     .fallback = "the command's built-in setup",
+     .at = offsetof(lp_scenario_request, scenario_path)},
+    {.name = "--preset",
+     .kind = LP_OPT_TEXT,
+     .value = "PRESET",
+     .help = "the reduced model's preset (reduced.preset; see lp keys)",
+     .fallback = "the scenario's",
+     .at = offsetof(lp_scenario_request, preset)},
+    {.name = "--set",
+     .kind = LP_OPT_CALL,
+     .value = "SECTION.KEY=VALUE",
+     .help = "override any scenario key, in order, after the file and the preset (repeatable)",
+     .call = lp_cli_add_set},
+};
+
 static int add_tol(void *tol, const char *v, lp_error *err) {
   return lp_tolerances_parse(tol, v, err);
 }

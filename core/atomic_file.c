@@ -129,3 +129,12 @@ int lp_output_probe(const char *path, lp_error *err) {
   unlink(probe);
   return LP_OK;
 }
+
+int lp_atomic_write(const char *path, void (*write)(const void *what, FILE *fp), const void *what,
+                    lp_error *err) {
+  lp_atomic_file f;
+  if (lp_atomic_open(&f, path, err) != LP_OK)
+    return err->code;
+  write(what, f.fp);
+  return lp_atomic_commit(&f, err);
+}

@@ -29,4 +29,9 @@ void lp_atomic_abort_all(void);
  * so a run that could not save its result fails before it starts. */
 int lp_output_probe(const char *path, lp_error *err);
 
+/* Writes a whole file through write(what, fp) atomically: a temporary name
+ * renamed into place, nothing at path on failure. */
+int lp_atomic_write(const char *path, void (*write)(const void *what, FILE *fp), const void *what,
+                    lp_error *err);
+
 #endif

@@ -27,6 +27,12 @@ static char *copy(const void *s, size_t n) {
   return d;
 }
 
+static void free_cells(char **cells, size_t n) {
+  for (size_t i = 0; i < n; i++)
+    free(cells[i]);
+  free(cells);
+}
+
 int lp_csv_cells_push(char ***cells, size_t *n, size_t *cap, const void *s, size_t len) {
   if (*n == *cap) {
     size_t more = *cap ? 2 * *cap : 16;
@@ -104,11 +110,9 @@ int lp_csv_table_read(lp_csv_table *t, const char *path, int missing_ok, lp_erro
   lp_csv_parse_file(path, 0, 0, NULL, on_field, on_row, &r, &line, err);
   drop_row(&r);
   free(r.row);
-  if (err->code) {
+  if (err->code)
     lp_csv_table_free(t);
-    return err->code;
-  }
-  return LP_OK;
+  return err->code;
 }
 
 void lp_csv_table_free(lp_csv_table *t) {
@@ -153,9 +157,7 @@ static void record_end(int c, void *data) {
     }
   }
   if (r->err->code) {
-    for (size_t i = 0; i < r->ncells; i++)
-      free(r->cells[i]);
-    free(r->cells);
+    free_cells(r->cells, r->ncells);
   } else {
     o->rec[o->n++] = (lp_csv_record){r->line, r->ncells, r->cells};
   }
@@ -177,22 +179,15 @@ int lp_csv_records_read(lp_csv_records *out, const char *path, unsigned char del
                     : delim == ' ' ? blank_not_space
                                    : blank,
                     record_field, record_end, &r, &r.line, err);
-  for (size_t i = 0; i < r.ncells; i++)
-    free(r.cells[i]);
-  free(r.cells);
-  if (err->code) {
+  free_cells(r.cells, r.ncells); /* a record the file's end cut short */
+  if (err->code)
     lp_csv_records_free(out);
-    return err->code;
-  }
-  return LP_OK;
+  return err->code;
 }
 
 void lp_csv_records_free(lp_csv_records *r) {
-  for (size_t k = 0; k < r->n; k++) {
-    for (size_t i = 0; i < r->rec[k].ncells; i++)
-      free(r->rec[k].cells[i]);
-    free(r->rec[k].cells);
-  }
+  for (size_t k = 0; k < r->n; k++)
+    free_cells(r->rec[k].cells, r->rec[k].ncells);
   free(r->rec);
   memset(r, 0, sizeof *r);
 }

@@ -116,18 +116,13 @@ void lp_reduced_resolve(lp_reduced_config *rc) {
     break;
   }
   lp_reduced_switches *s = &rc->sw;
-  if (s->omega_mode < 0)
-    s->omega_mode = p.omega_mode;
-  if (s->exact_pi < 0)
-    s->exact_pi = p.exact_pi;
-  if (s->wrap_geometry < 0)
-    s->wrap_geometry = p.wrap_geometry;
-  if (s->friction_direction < 0)
-    s->friction_direction = p.friction_direction;
-  if (s->sticking < 0)
-    s->sticking = p.sticking;
-  if (s->mu_divided_out < 0)
-    s->mu_divided_out = p.mu_divided_out;
+  int *own[] = {&s->omega_mode,         &s->exact_pi, &s->wrap_geometry,
+                &s->friction_direction, &s->sticking, &s->mu_divided_out};
+  const int preset[] = {p.omega_mode,         p.exact_pi, p.wrap_geometry,
+                        p.friction_direction, p.sticking, p.mu_divided_out};
+  for (size_t k = 0; k < sizeof own / sizeof own[0]; k++)
+    if (*own[k] < 0) /* not set by the user */
+      *own[k] = preset[k];
 }
 
 double lp_release_wrap(const lp_scenario *sc) { return M_PI + sc->theta0; }

@@ -108,19 +108,18 @@ void lp_summary_to_json(const lp_run_summary *s, cJSON *obj) {
     add_number(extra, s->extra[i].name, s->extra[i].value);
 }
 
+static void put_line(const void *text, FILE *fp) {
+  fputs(text, fp);
+  fputc('\n', fp);
+}
+
 int lp_json_write_file(cJSON *doc, const char *path, lp_error *err) {
   char *text = cJSON_Print(doc);
   if (!text)
     return lp_fail(err, LP_BAD_INPUT, "%s: cannot format JSON", path);
-  lp_atomic_file f;
-  if (lp_atomic_open(&f, path, err) != LP_OK) {
-    cJSON_free(text);
-    return err->code;
-  }
-  fputs(text, f.fp);
-  fputc('\n', f.fp);
+  int rc = lp_atomic_write(path, put_line, text, err);
   cJSON_free(text);
-  return lp_atomic_commit(&f, err);
+  return rc;
 }
 
 int lp_summary_write_json(const lp_run_summary *s, const char *path, lp_error *err) {

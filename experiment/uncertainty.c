@@ -212,12 +212,14 @@ cJSON *lp_uncertainty_json(const lp_uncertainty *u) {
   cJSON_AddNumberToObject(doc, "ran", (double)u->ran);
   cJSON_AddNumberToObject(doc, "rejected", (double)u->rejected);
   cJSON_AddNumberToObject(doc, "failed", (double)u->failed);
-  lp_json_number(doc, "drop_mean", u->drop_mean);
-  lp_json_number(doc, "drop_std", u->drop_std);
-  lp_json_number(doc, "drop_median", u->drop_median);
-  lp_json_number(doc, "drop_p05", u->drop_p05);
-  lp_json_number(doc, "drop_p95", u->drop_p95);
-  lp_json_number(doc, "drop_std_linear", u->drop_std_linear);
+  const struct {
+    const char *name;
+    double value;
+  } stats[] = {{"drop_mean", u->drop_mean},     {"drop_std", u->drop_std},
+               {"drop_median", u->drop_median}, {"drop_p05", u->drop_p05},
+               {"drop_p95", u->drop_p95},       {"drop_std_linear", u->drop_std_linear}};
+  for (size_t k = 0; k < sizeof stats / sizeof stats[0]; k++)
+    lp_json_number(doc, stats[k].name, stats[k].value);
   cJSON *inputs = cJSON_AddArrayToObject(doc, "uncertain");
   for (size_t r = 0; r < sw->nrandom; r++) {
     cJSON *o = cJSON_CreateObject();

@@ -67,6 +67,12 @@ static void joint_point(const mb_sim *s, int k, double out[2]) {
 
 /* Turning of the polyline through pts (x, y), clockwise positive; points
  * closer than eps to the previous kept one are dropped first. */
+static void push_point(double (*poly)[2], int *np, const double *p) {
+  poly[*np][0] = p[0];
+  poly[*np][1] = p[1];
+  (*np)++;
+}
+
 static double polyline_turn(double (*pts)[2], int np, double eps) {
   int m = 0;
   for (int i = 0; i < np; i++) {
@@ -141,20 +147,12 @@ void mb_observe(const mb_sim *s, double theta_near, mb_obs *o) {
       poly = heap;
     }
     if (poly) {
-      poly[np][0] = hp[0];
-      poly[np][1] = hp[1];
-      np++;
-      poly[np][0] = pf[0];
-      poly[np][1] = pf[1];
-      np++;
+      push_point(poly, &np, hp);
+      push_point(poly, &np, pf);
       for (int k = first + 1; k <= last; k++)
         joint_point(s, k, poly[np++]);
-      poly[np][0] = pc[0];
-      poly[np][1] = pc[1];
-      np++;
-      poly[np][0] = lp[0];
-      poly[np][1] = lp[1];
-      np++;
+      push_point(poly, &np, pc);
+      push_point(poly, &np, lp);
       o->wrap = polyline_turn(poly, np, 1e-3 * s->geo.seg_len);
     } else {
       o->wrap = NAN;

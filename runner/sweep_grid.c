@@ -30,19 +30,29 @@ static int parse_double(const char *s, double *out) {
   return end != s && *end == '\0' && isfinite(*out) ? 0 : -1;
 }
 
+/* "section.key=value": the section and key into their buffers, and the '='
+ * (NULL when the spec has not that form). */
+static const char *split_key(const char *spec, char *section, size_t nsection, char *name,
+                             size_t nname) {
+  const char *eq = strchr(spec, '=');
+  const char *dot = strchr(spec, '.');
+  if (!eq || !dot || dot > eq || dot == spec || eq == dot + 1 || eq[1] == '\0')
+    return NULL;
+  snprintf(section, nsection, "%.*s", (int)(dot - spec), spec);
+  snprintf(name, nname, "%.*s", (int)(eq - dot - 1), dot + 1);
+  return eq;
+}
+
 int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err) {
   if (sw->naxes >= LP_SWEEP_MAX_AXES)
     return lp_fail(err, LP_BAD_INPUT, "--vary: at most %d axes", LP_SWEEP_MAX_AXES);
   lp_sweep_axis *ax = &sw->axes[sw->naxes];
   memset(ax, 0, sizeof *ax);
-  const char *eq = strchr(spec, '=');
-  const char *dot = strchr(spec, '.');
-  if (!eq || !dot || dot > eq || dot == spec || eq == dot + 1 || eq[1] == '\0')
+  const char *eq = split_key(spec, ax->section, sizeof ax->section, ax->name, sizeof ax->name);
+  if (!eq)
     return lp_fail(
         err, LP_BAD_INPUT,
         "--vary '%s': expected section.key=start:stop:count[:log] or section.key=v1,v2,...", spec);
-  snprintf(ax->section, sizeof ax->section, "%.*s", (int)(dot - spec), spec);
-  snprintf(ax->name, sizeof ax->name, "%.*s", (int)(eq - dot - 1), dot + 1);
   if (strcmp(ax->section, "bobs") == 0 && strcmp(ax->name, "mass_ratio") == 0)
     ax->kind = LP_AXIS_MASS_RATIO;
   else if (strcmp(ax->section, "string") == 0 && strcmp(ax->name, "mass_ratio") == 0)
@@ -106,13 +116,10 @@ int lp_sweep_add_random(lp_sweep *sw, const char *spec, lp_error *err) {
     return lp_fail(err, LP_BAD_INPUT, "--uncertain: at most %d keys", LP_SWEEP_MAX_RANDOM);
   lp_sweep_random *r = &sw->random[sw->nrandom];
   memset(r, 0, sizeof *r);
-  const char *eq = strchr(spec, '=');
-  const char *dot = strchr(spec, '.');
-  if (!eq || !dot || dot > eq || dot == spec || eq == dot + 1 || eq[1] == '\0')
+  const char *eq = split_key(spec, r->section, sizeof r->section, r->name, sizeof r->name);
+  if (!eq)
     return lp_fail(err, LP_BAD_INPUT,
                    "--uncertain '%s': expected section.key=SIGMA[:normal|uniform]", spec);
-  snprintf(r->section, sizeof r->section, "%.*s", (int)(dot - spec), spec);
-  snprintf(r->name, sizeof r->name, "%.*s", (int)(eq - dot - 1), dot + 1);
   const lp_key_def *k = lp_key_find(r->section, r->name, NULL);
   if (!k)
     return lp_fail(err, LP_BAD_INPUT, "--uncertain %s.%s: unknown key", r->section, r->name);
