@@ -26,21 +26,23 @@ int lp_data_reserve(void **items, size_t *cap, size_t n, size_t size, lp_error *
   return LP_OK;
 }
 
-int lp_data_header(const lp_dataset *ds, const lp_csv_records *recs, int file,
-                   const lp_csv_record **header, lp_error *err) {
-  const char *path = ds->files[file];
-  if (recs->n < 2)
-    return lp_fail(err, LP_BAD_INPUT, "%s: no data rows after the header", path);
-  const lp_csv_record *h = *header = &recs->rec[0];
-  if (h->ncells > LP_DATA_MAX_COLUMNS)
-    return lp_fail(err, LP_BAD_INPUT, "%s:%zu: more than %d columns", path, h->line,
-                   LP_DATA_MAX_COLUMNS);
+const lp_csv_record *lp_data_header(const char *path, const lp_csv_records *recs, lp_error *err) {
+  if (recs->n < 2) {
+    lp_fail(err, LP_BAD_INPUT, "%s: no data rows after the header", path);
+    return NULL;
+  }
+  const lp_csv_record *h = &recs->rec[0];
+  if (h->ncells > LP_DATA_MAX_COLUMNS) {
+    lp_fail(err, LP_BAD_INPUT, "%s:%zu: more than %d columns", path, h->line, LP_DATA_MAX_COLUMNS);
+    return NULL;
+  }
   for (size_t c = 0; c < h->ncells; c++)
     for (size_t o = 0; o < c; o++)
-      if (h->cells[c][0] && strcmp(h->cells[o], h->cells[c]) == 0)
-        return lp_fail(err, LP_BAD_INPUT, "%s:%zu: column '%s' appears twice", path, h->line,
-                       h->cells[c]);
-  return LP_OK;
+      if (h->cells[c][0] && strcmp(h->cells[o], h->cells[c]) == 0) {
+        lp_fail(err, LP_BAD_INPUT, "%s:%zu: column '%s' appears twice", path, h->line, h->cells[c]);
+        return NULL;
+      }
+  return h;
 }
 
 int lp_data_row_time(const char *path, const lp_csv_record *row, int decimal_comma, double *t_prev,

@@ -103,9 +103,10 @@ int lp_data_read_drop_table(lp_dataset *ds, const lp_csv_records *recs, int file
                             const lp_data_options *opt, lp_error *err);
 #define LP_DATA_MAX_COLUMNS 64
 /* A table's header (its first record), checked: data rows follow, at most
- * LP_DATA_MAX_COLUMNS columns, no named column twice. */
-int lp_data_header(const lp_dataset *ds, const lp_csv_records *recs, int file,
-                   const struct lp_csv_record **header, lp_error *err);
+ * LP_DATA_MAX_COLUMNS columns, no named column twice; NULL with err set
+ * (naming path) when not. */
+const struct lp_csv_record *lp_data_header(const char *path, const lp_csv_records *recs,
+                                           lp_error *err);
 /* A row's time in its first cell, after the previous row's *t_prev. */
 int lp_data_row_time(const char *path, const struct lp_csv_record *row, int decimal_comma,
                      double *t_prev, double *t, lp_error *err);

@@ -29,8 +29,8 @@ static int add_group(lp_dataset *ds, double ratio, int file, int line, lp_error 
 int lp_data_read_drop_table(lp_dataset *ds, const lp_csv_records *recs, int file,
                             const lp_data_options *opt, lp_error *err) {
   const char *path = ds->files[file];
-  const lp_csv_record *h;
-  if (lp_data_header(ds, recs, file, &h, err) != LP_OK)
+  const lp_csv_record *h = lp_data_header(path, recs, err);
+  if (!h)
     return err->code;
   int c_ratio = -1, c_sigma = -1, c_drop = -1, c_depth = -1;
   int trials[MAX_COLS], ntrials = 0;

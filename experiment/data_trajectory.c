@@ -14,8 +14,8 @@
 int lp_data_read_trajectory(lp_dataset *ds, const lp_csv_records *recs, int file,
                             const lp_data_options *opt, lp_error *err) {
   const char *path = ds->files[file];
-  const lp_csv_record *h;
-  if (lp_data_header(ds, recs, file, &h, err) != LP_OK)
+  const lp_csv_record *h = lp_data_header(path, recs, err);
+  if (!h)
     return err->code;
   /* sigma_of[c]: the column holding c's sigma, or -1; measured[c]: c is a value */
   int sigma_of[MAX_COLS], measured[MAX_COLS];

@@ -66,27 +66,19 @@ lp_config *lp_config_build(const char *model, const char *scenario_file, const c
     lp_api_report(st, &err);
     return NULL;
   }
-  if (nsets > LP_REQUEST_MAX_SETS) {
-    lp_fail(&err, LP_BAD_INPUT, "too many --set options (at most %d)", LP_REQUEST_MAX_SETS);
-    lp_api_report(st, &err);
-    return NULL;
-  }
   lp_scenario_request *o = calloc(1, sizeof *o);
   lp_config *cfg = calloc(1, sizeof *cfg);
   if (!o || !cfg) {
     free(o), free(cfg);
     return lp_api_fail_null(st, &err, LP_BAD_INPUT, "out of memory");
   }
-  o->scenario_path = scenario_file;
-  o->preset = preset;
-  o->runs_multibody = (models & LP_SWEEP_MULTIBODY) != 0;
-  /* Positions on `lp MODEL [--scenario F] [--preset P] --set s1 --set s2 ...`. */
-  int pos = 3 + (scenario_file ? 2 : 0) + (preset ? 2 : 0);
-  for (size_t k = 0; k < nsets; k++, pos += 2) {
-    o->sets[k] = sets[k];
-    o->set_position[k] = pos;
+  const lp_scenario_args a = {
+      .scenario_file = scenario_file, .preset = preset, .sets = sets, .nsets = nsets};
+  if (lp_api_request(&a, (models & LP_SWEEP_MULTIBODY) != 0, o, &err) != LP_OK) {
+    free(o), free(cfg);
+    lp_api_report(st, &err);
+    return NULL;
   }
-  o->nsets = (int)nsets;
   cfg->models = models;
   lp_base base = models & LP_SWEEP_MULTIBODY ? LP_BASE_EXPERIMENT : LP_BASE_SCRIPT;
   int rc = lp_scenario_build(o, base, &cfg->sc, cfg->desc, sizeof cfg->desc, &err);

@@ -28,20 +28,35 @@ int lp_api_model(const char *name, lp_model_kind *out, lp_error *err) {
   return LP_OK;
 }
 
-int lp_api_scenario(const lp_scenario_args *a, lp_scenario_request *out, lp_model_kind *model,
-                    lp_error *err) {
+int lp_api_request(const lp_scenario_args *a, int runs_multibody, lp_scenario_request *out,
+                   lp_error *err) {
   memset(out, 0, sizeof *out);
-  if (lp_api_model(a->model, model, err) != LP_OK)
-    return err->code;
   out->scenario_path = a->scenario_file;
   out->preset = a->preset;
-  out->runs_multibody = *model == LP_MODEL_MULTIBODY;
+  out->runs_multibody = runs_multibody;
   /* Positions on `lp CMD [--scenario F] [--preset P] --set s1 --set s2 ...`. */
   int pos = 3 + (a->scenario_file ? 2 : 0) + (a->preset ? 2 : 0);
   for (size_t k = 0; k < a->nsets; k++, pos += 2)
     if (lp_scenario_request_add_set(out, a->sets[k], pos, err) != LP_OK)
       return err->code;
   return LP_OK;
+}
+
+int lp_api_scenario(const lp_scenario_args *a, lp_scenario_request *out, lp_model_kind *model,
+                    lp_error *err) {
+  memset(out, 0, sizeof *out);
+  if (lp_api_model(a->model, model, err) != LP_OK)
+    return err->code;
+  return lp_api_request(a, *model == LP_MODEL_MULTIBODY, out, err);
+}
+
+/* A job's report (doc, deleted here) and text (what print writes). */
+int lp_api_job_texts(struct cJSON *doc, void (*print)(const void *job, FILE *out), const void *job,
+                     char **report, char **text, lp_error *err) {
+  *report = lp_api_json_text(doc);
+  cJSON_Delete(doc);
+  *text = lp_api_capture(print, job);
+  return *report && *text ? LP_OK : lp_fail(err, LP_BAD_INPUT, "out of memory");
 }
 
 lp_table *lp_table_new(const char *const *names, size_t ncols, const double *data, size_t nrows,
@@ -156,14 +171,9 @@ lp_fit_job *lp_fit_job_run(const lp_fit_request *req, lp_status *st) {
     rc = lp_fit_task_prepare(rq, &job->task, &err);
   if (rc == LP_OK)
     rc = lp_fit_task_run(rq, &job->task, &err);
-  if (rc == LP_OK) {
-    cJSON *doc = lp_fit_json(&job->task.fm, &job->task.res, job->task.variant);
-    job->report = lp_api_json_text(doc);
-    cJSON_Delete(doc);
-    job->text = lp_api_capture(print_fit, job);
-    if (!job->report || !job->text)
-      rc = lp_fail(&err, LP_BAD_INPUT, "out of memory");
-  }
+  if (rc == LP_OK)
+    rc = lp_api_job_texts(lp_fit_json(&job->task.fm, &job->task.res, job->task.variant), print_fit,
+                          job, &job->report, &job->text, &err);
   free(rq);
   lp_api_report(st, &err);
   if (rc != LP_OK) {
@@ -242,15 +252,10 @@ lp_sensitivity_job *lp_sensitivity_job_run(const lp_sensitivity_request *req, lp
     job->model = rq.model;
     rc = lp_sensitivity_task_run(&rq, &job->task, &err);
   }
-  if (rc == LP_OK) {
-    cJSON *doc =
-        lp_sensitivity_json(&job->task.s, job->task.checked ? &job->task.check : NULL, job->model);
-    job->report = lp_api_json_text(doc);
-    cJSON_Delete(doc);
-    job->text = lp_api_capture(print_sensitivity, job);
-    if (!job->report || !job->text)
-      rc = lp_fail(&err, LP_BAD_INPUT, "out of memory");
-  }
+  if (rc == LP_OK)
+    rc = lp_api_job_texts(
+        lp_sensitivity_json(&job->task.s, job->task.checked ? &job->task.check : NULL, job->model),
+        print_sensitivity, job, &job->report, &job->text, &err);
   free(keys);
   lp_api_report(st, &err);
   if (rc != LP_OK) {
@@ -374,14 +379,9 @@ lp_uncertainty_job *lp_uncertainty_job_run(const lp_uncertainty_request *req, lp
     rc = lp_uncertainty_prepare(rq, &job->data, job->description, sizeof job->description, &err);
   if (rc == LP_OK)
     rc = lp_uncertainty_run(&job->u, &job->sw, rq->model, req->threads, NULL, &err);
-  if (rc == LP_OK) {
-    cJSON *doc = lp_uncertainty_json(&job->u);
-    job->report = lp_api_json_text(doc);
-    cJSON_Delete(doc);
-    job->text = lp_api_capture(print_uncertainty, job);
-    if (!job->report || !job->text)
-      rc = lp_fail(&err, LP_BAD_INPUT, "out of memory");
-  }
+  if (rc == LP_OK)
+    rc = lp_api_job_texts(lp_uncertainty_json(&job->u), print_uncertainty, job, &job->report,
+                          &job->text, &err);
   if (rc == LP_OK)
     rc = samples_table(job, &err);
   if (rc == LP_OK)

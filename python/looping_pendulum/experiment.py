@@ -93,7 +93,30 @@ def _strings_of(mapping, fmt):
     return _lib.strings([fmt(k, v) for k, v in (mapping or {}).items()])
 
 
-class Fit:
+class _Job:
+    """A liblp job handle: its report and text, a call that writes files
+    (fit.png, the --out-dir files) and the free when the object goes."""
+
+    _free = None
+
+    def __init__(self, job, report, text):
+        self._job = job
+        self.report = json.loads(report(job).decode())
+        self.text = text(job).decode()
+
+    def _write(self, call, path):
+        st = _lib.Status()
+        if call(self._job, os.fspath(path).encode(), st) != 0:
+            from . import _raise
+            _raise(st)
+
+    def __del__(self):
+        if getattr(self, "_job", None):
+            type(self)._free(self._job)
+            self._job = None
+
+
+class Fit(_Job):
     """A fit as `lp fit --json` reports it: values and stderr (dicts by key,
     SI units), covariance and correlation (numpy, in the order of keys),
     chi2, dof, p, converged, residuals (every datum: t or, for a drop
@@ -101,10 +124,10 @@ class Fit:
     sigmas, file, line), report (the dict), text (what lp fit prints) and
     plot(path) (fit.png)."""
 
+    _free = staticmethod(lambda job: _lib.fit_job_free(job))
+
     def __init__(self, job):
-        self._job = job
-        self.report = json.loads(_lib.fit_job_report(job).decode())
-        self.text = _lib.fit_job_text(job).decode()
+        super().__init__(job, _lib.fit_job_report, _lib.fit_job_text)
         r = self.report
         self.keys = [p["key"] for p in r["parameters"]]
         self.values = {p["key"]: p["value"] for p in r["parameters"]}
@@ -131,15 +154,7 @@ class Fit:
 
     def plot(self, path):
         """Writes the CLI's fit.png: the data against the fitted model, and the residuals."""
-        st = _lib.Status()
-        if _lib.fit_job_plot(self._job, os.fspath(path).encode(), st) != 0:
-            from . import _raise
-            _raise(st)
-
-    def __del__(self):
-        if getattr(self, "_job", None):
-            _lib.fit_job_free(self._job)
-            self._job = None
+        self._write(_lib.fit_job_plot, path)
 
     def __repr__(self):
         vals = ", ".join("%s = %.6g +- %.2g" % (k, self.values[k], self.stderr[k])
@@ -204,17 +219,17 @@ def _table_dict(ptr):
     return {name: t[name] for name in t.columns}
 
 
-class Uncertainty:
+class Uncertainty(_Job):
     """`lp uncertainty --json`'s report (report), the samples (a dict of
     numpy arrays: sample, each uncertain key's drawn value, drop,
     arrest_time, status: 0 arrested, 1 not arrested, 2 rejected, 3 failed),
     drops (the drops of the samples that ran), band (t, p05, median, p95 of
     heavy_y(t)), text, and write(dir) (the CLI's --out-dir files)."""
 
+    _free = staticmethod(lambda job: _lib.uncertainty_job_free(job))
+
     def __init__(self, job):
-        self._job = job
-        self.report = json.loads(_lib.uncertainty_job_report(job).decode())
-        self.text = _lib.uncertainty_job_text(job).decode()
+        super().__init__(job, _lib.uncertainty_job_report, _lib.uncertainty_job_text)
         self.samples = _table_dict(_lib.uncertainty_job_samples(job))
         self.band = _table_dict(_lib.uncertainty_job_band(job))
         status = self.samples["status"]
@@ -222,15 +237,7 @@ class Uncertainty:
 
     def write(self, directory):
         """uncertainty.json, uncertainty.png and samples.csv into directory."""
-        st = _lib.Status()
-        if _lib.uncertainty_job_write(self._job, os.fspath(directory).encode(), st) != 0:
-            from . import _raise
-            _raise(st)
-
-    def __del__(self):
-        if getattr(self, "_job", None):
-            _lib.uncertainty_job_free(self._job)
-            self._job = None
+        self._write(_lib.uncertainty_job_write, directory)
 
 
 def _uncertain_spec(key, value):
