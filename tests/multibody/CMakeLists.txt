@@ -1,6 +1,7 @@
 # Multibody model tests: physics against values from mechanics (mb_cases.c),
-# the release geometry, bad input and blow-ups through the CLI.
-add_library(lp_mbcases STATIC mb_cases.c)
+# the release geometry, bad input and blow-ups through the CLI. mb_check.c:
+# the failure count and set-up steps the test executables share.
+add_library(lp_mbcases STATIC mb_cases.c mb_check.c)
 target_include_directories(lp_mbcases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lp_mbcases PUBLIC lp_multibody lp_core m)
 

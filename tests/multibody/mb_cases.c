@@ -1,6 +1,7 @@
 #include "mb_cases.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -136,13 +137,16 @@ double mbc_capstan_accel(double M, double m, double mu, double sigma, double g) 
 
 static double now_wall(const lp_run_summary *s) { return s->wall_seconds; }
 
+int mbc_run(const lp_scenario *sc, lp_traj *tr, lp_run_summary *sum, lp_error *err) {
+  lp_error_clear(err);
+  int rc = lp_multibody_traj_init(tr, err);
+  return rc == LP_OK ? lp_multibody_run(sc, tr, sum, err) : rc;
+}
+
 /* Runs a scenario with a trajectory; r gets rc, wall, steps, N, dt. */
 static int run_case(const lp_scenario *sc, lp_traj *tr, lp_run_summary *sum, mbc_result *r) {
   lp_error err;
-  lp_error_clear(&err);
-  int rc = lp_multibody_traj_init(tr, &err);
-  if (rc == LP_OK)
-    rc = lp_multibody_run(sc, tr, sum, &err);
+  int rc = mbc_run(sc, tr, sum, &err);
   r->rc = rc;
   r->wall += now_wall(sum);
   r->steps += sum->steps;
@@ -167,6 +171,53 @@ static int finish_rel(mbc_result *r) {
   return r->pass;
 }
 
+/* A case whose expected value is 0: the measured value is the absolute
+ * error, and must not exceed the bound. */
+static int finish_abs(mbc_result *r, double measured) {
+  r->expected = 0;
+  r->measured = measured;
+  r->error = measured;
+  r->pass = r->rc == LP_OK && r->measured <= r->tol;
+  return r->pass;
+}
+
+/* Appends to the case's note, after what a failed run already put there. */
+static void add_note(mbc_result *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void add_note(mbc_result *r, const char *fmt, ...) {
+  size_t used = strlen(r->note);
+  if (used > 0 && used + 2 < sizeof r->note) {
+    memcpy(r->note + used, "; ", 3);
+    used += 2;
+  }
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(r->note + used, sizeof r->note - used, fmt, ap);
+  va_end(ap);
+}
+
+/* One run of a case: its scenario, trajectory and summary. */
+typedef struct case_run {
+  lp_scenario sc;
+  lp_traj tr;
+  lp_run_summary sum;
+} case_run;
+
+/* Builds the case's scenario (the experiment, sets, then cfg) and runs it
+ * with a trajectory (run_case). Returns LP_OK when the run completed, -1
+ * when the scenario was rejected (c->sc unset), else the run's exit code;
+ * r->rc and r->note say why. c->tr is to be freed either way. */
+static int run_sets(case_run *c, const mbc_config *cfg, const char *const *sets, int nsets,
+                    mbc_result *r) {
+  lp_error err;
+  memset(&c->tr, 0, sizeof c->tr);
+  if (mbc_scenario(&c->sc, sets, nsets, cfg, &err) != LP_OK) {
+    r->rc = err.code;
+    snprintf(r->note, sizeof r->note, "%s", err.msg);
+    return -1;
+  }
+  return run_case(&c->sc, &c->tr, &c->sum, r);
+}
+
 /* The capstan geometry shared by the sliding cases: a 0.3 m light string
  * (2e-5 kg, 0.5% of the light bob) over the experiment's 3 mm rod, 0.2 m on
  * the light side; N = 90 gives segments of 3.3 mm as at the default N. */
@@ -175,21 +226,14 @@ static int finish_rel(mbc_result *r) {
 
 static int accel_case(const mbc_config *cfg, const char *const *sets, int nsets, double expected,
                       double t1, double t2, mbc_result *r) {
-  lp_scenario sc;
-  lp_error err;
-  if (mbc_scenario(&sc, sets, nsets, cfg, &err) != LP_OK) {
-    r->rc = err.code;
-    snprintf(r->note, sizeof r->note, "%s", err.msg);
+  case_run run;
+  int rc = run_sets(&run, cfg, sets, nsets, r);
+  double c[3];
+  if (rc == LP_OK && mbc_fit_quadratic(&run.tr, "heavy_y", t1, t2, c) > 0)
+    r->measured = -2 * c[2];
+  lp_traj_free(&run.tr);
+  if (rc < 0)
     return 0;
-  }
-  lp_traj tr = {0};
-  lp_run_summary sum;
-  if (run_case(&sc, &tr, &sum, r) == LP_OK) {
-    double c[3];
-    if (mbc_fit_quadratic(&tr, "heavy_y", t1, t2, c) > 0)
-      r->measured = -2 * c[2];
-  }
-  lp_traj_free(&tr);
   r->expected = expected;
   return finish_rel(r);
 }
@@ -201,8 +245,7 @@ int mbc_atwood(const mbc_config *cfg, mbc_result *r) {
                         "run.t_end=0.1"};
   snprintf(r->note, sizeof r->note,
            "g (M - m)/(M + m), M/m = 7.88, wrap pi, mu = 0; fit of heavy_y over 0.02-0.1 s");
-  return accel_case(cfg, sets, (int)(sizeof sets / sizeof sets[0]), G_STD * (M - m) / (M + m), 0.02,
-                    0.1, r);
+  return accel_case(cfg, sets, MBC_COUNT(sets), G_STD * (M - m) / (M + m), 0.02, 0.1, r);
 }
 
 int mbc_capstan(const mbc_config *cfg, int turns_extra, mbc_result *r) {
@@ -220,8 +263,8 @@ int mbc_capstan(const mbc_config *cfg, int turns_extra, mbc_result *r) {
            "g (M - m e^{mu sigma})/(M + m e^{mu sigma}), mu = 0.257, sigma = %s, M/m = %.3g; "
            "fit of heavy_y over 0.03-0.12 s",
            turns_extra ? "3 pi" : "pi", M / m);
-  return accel_case(cfg, sets, (int)(sizeof sets / sizeof sets[0]),
-                    mbc_capstan_accel(M, m, mu, sigma, G_STD), 0.03, 0.12, r);
+  return accel_case(cfg, sets, MBC_COUNT(sets), mbc_capstan_accel(M, m, mu, sigma, G_STD), 0.03,
+                    0.12, r);
 }
 
 /* Hann-weighted mean of a column over the rows with t in (t1, t2]; NAN
@@ -249,22 +292,14 @@ static double window_mean(const lp_traj *tr, const char *column, double t1, doub
 /* Runs a drape case and returns the window means of the two end tensions. */
 static int tension_case(const mbc_config *cfg, const char *const *sets, int nsets, double t1,
                         double t2, double *heavy, double *light, mbc_result *r) {
-  lp_scenario sc;
-  lp_error err;
+  case_run run;
   *heavy = *light = NAN;
-  if (mbc_scenario(&sc, sets, nsets, cfg, &err) != LP_OK) {
-    r->rc = err.code;
-    snprintf(r->note, sizeof r->note, "%s", err.msg);
-    return err.code;
-  }
-  lp_traj tr = {0};
-  lp_run_summary sum;
-  int rc = run_case(&sc, &tr, &sum, r);
+  int rc = run_sets(&run, cfg, sets, nsets, r);
   if (rc == LP_OK) {
-    *heavy = window_mean(&tr, "tension_heavy", t1, t2);
-    *light = window_mean(&tr, "tension_light", t1, t2);
+    *heavy = window_mean(&run.tr, "tension_heavy", t1, t2);
+    *light = window_mean(&run.tr, "tension_light", t1, t2);
   }
-  lp_traj_free(&tr);
+  lp_traj_free(&run.tr);
   return rc;
 }
 
@@ -274,7 +309,7 @@ int mbc_atwood_tension(const mbc_config *cfg, mbc_result *r) {
   const char *sets[] = {DRAPE_SETS, "release.theta0=0", "rod.mu=0", "rod.mu_static=0",
                         "run.t_end=0.1"};
   double th, tl;
-  tension_case(cfg, sets, (int)(sizeof sets / sizeof sets[0]), 0.02, 0.1, &th, &tl, r);
+  tension_case(cfg, sets, MBC_COUNT(sets), 0.02, 0.1, &th, &tl, r);
   r->expected = 2 * m * M * G_STD / (m + M);
   r->measured = th;
   snprintf(r->note, sizeof r->note,
@@ -292,7 +327,7 @@ int mbc_capstan_tension_ratio(const mbc_config *cfg, mbc_result *r) {
   const char *sets[] = {DRAPE_SETS, "release.theta0=0", "rod.mu=0.257", "rod.mu_static=0.257",
                         "run.t_end=0.12"};
   double th, tl;
-  tension_case(cfg, sets, (int)(sizeof sets / sizeof sets[0]), 0.03, 0.12, &th, &tl, r);
+  tension_case(cfg, sets, MBC_COUNT(sets), 0.03, 0.12, &th, &tl, r);
   r->expected = exp(mu * M_PI);
   r->measured = th / tl;
   snprintf(r->note, sizeof r->note,
@@ -310,19 +345,12 @@ static int hold_case(const mbc_config *cfg, double factor, mbc_result *r) {
   snprintf(mass, sizeof mass, "bobs.M=%.17g", factor * e * m);
   const char *sets[] = {DRAPE_SETS, "release.theta0=0", "rod.mu=0.257", "rod.mu_static=0.3",
                         mass,       "run.t_end=0.5"};
-  lp_scenario sc;
-  lp_error err;
-  if (mbc_scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg, &err) != LP_OK) {
-    r->rc = err.code;
-    snprintf(r->note, sizeof r->note, "%s", err.msg);
-    return 0;
-  }
-  lp_traj tr = {0};
-  lp_run_summary sum;
-  if (run_case(&sc, &tr, &sum, r) == LP_OK)
-    r->measured = sum.max_drop > sum.final_drop ? sum.max_drop : sum.final_drop;
-  lp_traj_free(&tr);
-  return r->rc == LP_OK;
+  case_run run;
+  int rc = run_sets(&run, cfg, sets, MBC_COUNT(sets), r);
+  if (rc == LP_OK)
+    r->measured = run.sum.max_drop > run.sum.final_drop ? run.sum.max_drop : run.sum.final_drop;
+  lp_traj_free(&run.tr);
+  return rc == LP_OK;
 }
 
 int mbc_hold(const mbc_config *cfg, mbc_result *r) {
@@ -331,10 +359,8 @@ int mbc_hold(const mbc_config *cfg, mbc_result *r) {
   r->expected = 0;
   r->error = r->measured; /* absolute, m */
   r->pass = r->rc == LP_OK && r->measured < r->tol;
-  snprintf(r->note + strlen(r->note), sizeof r->note - strlen(r->note),
-           "%sM/m = 0.95 e^{mu_s pi} (mu_s = 0.3, mu = 0.257): the static capstan holds; drop "
-           "over 0.5 s must stay below 1 mm",
-           r->note[0] ? "; " : "");
+  add_note(r, "M/m = 0.95 e^{mu_s pi} (mu_s = 0.3, mu = 0.257): the static capstan holds; drop "
+              "over 0.5 s must stay below 1 mm");
   return r->pass;
 }
 
@@ -349,10 +375,8 @@ int mbc_slip(const mbc_config *cfg, mbc_result *r) {
   /* It must slip (drop > 1 cm); the drop is compared with the kinetic
    * capstan only loosely: the slip starts from rest through static friction. */
   r->pass = r->rc == LP_OK && r->measured > 0.01 && r->error <= r->tol;
-  snprintf(r->note + strlen(r->note), sizeof r->note - strlen(r->note),
-           "%sM/m = 1.1 e^{mu_s pi}: slips; drop over 0.5 s > 1 cm, expected value the kinetic "
-           "capstan's a t^2/2 (tolerance 50%%)",
-           r->note[0] ? "; " : "");
+  add_note(r, "M/m = 1.1 e^{mu_s pi}: slips; drop over 0.5 s > 1 cm, expected value the kinetic "
+              "capstan's a t^2/2 (tolerance 50%%)");
   return r->pass;
 }
 
@@ -392,27 +416,38 @@ int mbc_pendulum(const mbc_config *cfg, mbc_result *r) {
                         "multibody.dt=2.5e-4",
                         "run.t_end=1.2",
                         "run.output_dt=0.001"};
-  lp_scenario sc;
-  lp_error err;
-  if (mbc_scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg, &err) != LP_OK) {
-    r->rc = err.code;
-    snprintf(r->note, sizeof r->note, "%s", err.msg);
+  case_run run;
+  int k = 0, rc = run_sets(&run, cfg, sets, MBC_COUNT(sets), r);
+  if (rc == LP_OK)
+    r->measured = mbc_period(&run.tr, "theta", 0.0, &k);
+  lp_traj_free(&run.tr);
+  if (rc < 0)
     return 0;
-  }
-  lp_traj tr = {0};
-  lp_run_summary sum;
-  int k = 0;
-  if (run_case(&sc, &tr, &sum, r) == LP_OK)
-    r->measured = mbc_period(&tr, "theta", 0.0, &k);
-  lp_traj_free(&tr);
   double w = mbc_hanging_string_omega(L, lambda, LIGHT_MASS, G_STD);
   r->expected = 2 * M_PI / w * (1 + amp * amp / 16);
-  snprintf(r->note + strlen(r->note), sizeof r->note - strlen(r->note),
-           "%sheavy bob held; period of the continuous string (%.4g kg/m, %.5g m from the joint "
+  add_note(r,
+           "heavy bob held; period of the continuous string (%.4g kg/m, %.5g m from the joint "
            "it leaves the rod at) with the bob (Bessel frequency equation) times 1 + amp^2/16, "
            "amp %.3g rad; massless 2 pi sqrt(L/g) = %.6g s; %d zero crossings of theta",
-           r->note[0] ? "; " : "", lambda, L, amp, 2 * M_PI * sqrt(L / G_STD), k);
+           lambda, L, amp, 2 * M_PI * sqrt(L / G_STD), k);
   return finish_rel(r);
+}
+
+/* Runs an energy case; *worst gets the largest |E(t) - E(0)| over the run
+ * (NAN when it failed). Returns run_sets's code (-1: c->sc unset). */
+static int energy_case(case_run *c, const mbc_config *cfg, const char *const *sets, int nsets,
+                       double *worst, mbc_result *r) {
+  int rc = run_sets(c, cfg, sets, nsets, r);
+  *worst = NAN;
+  if (rc == LP_OK) {
+    int ce = lp_traj_column(&c->tr, "energy");
+    double e0 = lp_traj_at(&c->tr, 0, (size_t)ce);
+    *worst = 0;
+    for (size_t i = 0; i < c->tr.nrows; i++)
+      *worst = fmax(*worst, fabs(lp_traj_at(&c->tr, i, (size_t)ce) - e0));
+  }
+  lp_traj_free(&c->tr);
+  return rc;
 }
 
 int mbc_energy(const mbc_config *cfg, mbc_result *r) {
@@ -424,47 +459,17 @@ int mbc_energy(const mbc_config *cfg, mbc_result *r) {
    * of any string (the study records that variant too). Drift of the total
    * energy over 1 s relative to the swing's energy m g L (1 - cos 0.5). */
   const double amp = 0.5, L = 0.3;
-  const char *sets[] = {"string.length=0.35",
-                        "release.free_length=0.3",
-                        "string.mass=2.09e-4",
-                        "release.theta0=0.5",
-                        "rod.mu=0",
-                        "rod.mu_static=0",
-                        "multibody.heavy_fixed=true",
-                        "multibody.segments=60",
-                        "multibody.dt=2.5e-4",
-                        "run.t_end=1.0",
-                        "run.output_dt=0.001"};
-  lp_scenario sc;
-  lp_error err;
-  if (mbc_scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg, &err) != LP_OK) {
-    r->rc = err.code;
-    snprintf(r->note, sizeof r->note, "%s", err.msg);
+  const char *sets[] = {MBC_SWING_SETS, "run.output_dt=0.001"};
+  case_run run;
+  double worst;
+  if (energy_case(&run, cfg, sets, MBC_COUNT(sets), &worst, r) < 0)
     return 0;
-  }
-  lp_traj tr = {0};
-  lp_run_summary sum;
-  double worst = NAN;
-  if (run_case(&sc, &tr, &sum, r) == LP_OK) {
-    int ce = lp_traj_column(&tr, "energy");
-    double e0 = lp_traj_at(&tr, 0, (size_t)ce);
-    worst = 0;
-    for (size_t i = 0; i < tr.nrows; i++) {
-      double d = fabs(lp_traj_at(&tr, i, (size_t)ce) - e0);
-      if (d > worst)
-        worst = d;
-    }
-  }
-  lp_traj_free(&tr);
-  double scale = LIGHT_MASS * sc.g * L * (1 - cos(amp));
-  r->expected = 0;
-  r->measured = worst / scale;
-  r->error = r->measured;
-  r->pass = r->rc == LP_OK && r->measured <= r->tol;
-  snprintf(r->note + strlen(r->note), sizeof r->note - strlen(r->note),
-           "%smu = 0, heavy bob held (no sliding contact), 0.5 rad swing on 0.3 m; max |E(t) - "
+  double scale = LIGHT_MASS * run.sc.g * L * (1 - cos(amp));
+  finish_abs(r, worst / scale);
+  add_note(r,
+           "mu = 0, heavy bob held (no sliding contact), 0.5 rad swing on 0.3 m; max |E(t) - "
            "E(0)| over 1 s / (m g L (1 - cos 0.5) = %.4g J)",
-           r->note[0] ? "; " : "", scale);
+           scale);
   return r->pass;
 }
 
@@ -482,37 +487,37 @@ int mbc_energy_no_rod(const mbc_config *cfg, mbc_result *r) {
                         "multibody.dt=2.5e-4",
                         "run.t_end=1.0",
                         "run.output_dt=0.001"};
-  lp_scenario sc;
-  lp_error err;
-  if (mbc_scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg, &err) != LP_OK) {
-    r->rc = err.code;
-    snprintf(r->note, sizeof r->note, "%s", err.msg);
+  case_run run;
+  double worst;
+  if (energy_case(&run, cfg, sets, MBC_COUNT(sets), &worst, r) < 0)
     return 0;
-  }
-  lp_traj tr = {0};
-  lp_run_summary sum;
-  double worst = NAN;
-  if (run_case(&sc, &tr, &sum, r) == LP_OK) {
-    int ce = lp_traj_column(&tr, "energy");
-    double e0 = lp_traj_at(&tr, 0, (size_t)ce);
-    worst = 0;
-    for (size_t i = 0; i < tr.nrows; i++) {
-      double d = fabs(lp_traj_at(&tr, i, (size_t)ce) - e0);
-      if (d > worst)
-        worst = d;
-    }
-  }
-  lp_traj_free(&tr);
-  double scale = LIGHT_MASS * sc.g * sc.free_length;
-  r->expected = 0;
-  r->measured = worst / scale;
-  r->error = r->measured;
-  r->pass = r->rc == LP_OK && r->measured <= r->tol;
-  snprintf(r->note + strlen(r->note), sizeof r->note - strlen(r->note),
-           "%smu = 0, rod contact off, heavy bob held, horizontal release on 0.3 m: the drape "
-           "collapses and the string snaps taut after a 0.1 m fall; max |E - E0| / (m g L)",
-           r->note[0] ? "; " : "");
+  finish_abs(r, worst / (LIGHT_MASS * run.sc.g * run.sc.free_length));
+  add_note(r, "mu = 0, rod contact off, heavy bob held, horizontal release on 0.3 m: the drape "
+              "collapses and the string snaps taut after a 0.1 m fall; max |E - E0| / (m g L)");
   return r->pass;
+}
+
+static int capstan_pi(const mbc_config *cfg, mbc_result *r) { return mbc_capstan(cfg, 0, r); }
+static int capstan_3pi(const mbc_config *cfg, mbc_result *r) { return mbc_capstan(cfg, 1, r); }
+
+int mbc_run_named(const char *name, const mbc_config *cfg, mbc_result *r) {
+  static const struct {
+    const char *name;
+    int (*run)(const mbc_config *, mbc_result *);
+  } cases[] = {{"atwood", mbc_atwood},
+               {"atwood_tension", mbc_atwood_tension},
+               {"capstan_tension_ratio", mbc_capstan_tension_ratio},
+               {"capstan_pi", capstan_pi},
+               {"capstan_3pi", capstan_3pi},
+               {"hold", mbc_hold},
+               {"slip", mbc_slip},
+               {"pendulum", mbc_pendulum},
+               {"energy", mbc_energy},
+               {"energy_no_rod", mbc_energy_no_rod}};
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+    if (strcmp(name, cases[i].name) == 0)
+      return cases[i].run(cfg, r);
+  return -1;
 }
 
 int mbc_convergence(const mbc_config *cfg, const char *const *base, int nbase, char which,

@@ -25,6 +25,17 @@ typedef struct mbc_result {
   char note[1280];
 } mbc_result;
 
+/* The number of strings in an array of settings. */
+#define MBC_COUNT(sets) ((int)(sizeof(sets) / sizeof((sets)[0])))
+
+/* The energy case's pendulum (mbc_energy): the light bob swinging 0.5 rad on
+ * 0.3 m of the real string, mu = 0, the heavy bob held, N = 60 at
+ * dt = 2.5e-4 s for 1 s. The drag test swings the same pendulum through air. */
+#define MBC_SWING_SETS                                                                             \
+  "string.length=0.35", "release.free_length=0.3", "string.mass=2.09e-4", "release.theta0=0.5",    \
+      "rod.mu=0", "rod.mu_static=0", "multibody.heavy_fixed=true", "multibody.segments=60",        \
+      "multibody.dt=2.5e-4", "run.t_end=1.0"
+
 /* A configuration: "section.key=value" strings applied last. */
 typedef struct mbc_config {
   const char *const *sets;
@@ -34,6 +45,10 @@ typedef struct mbc_config {
 /* Builds a scenario: experiment base, then a (case), then b (configuration).
  * Returns 2 with err set on a rejected value. */
 int mbc_scenario(lp_scenario *sc, const char *const *a, int na, const mbc_config *b, lp_error *err);
+
+/* Runs a scenario with a trajectory (initialised here; the caller frees it):
+ * lp_multibody_run's exit code, err saying why it failed. */
+int mbc_run(const lp_scenario *sc, lp_traj *tr, lp_run_summary *sum, lp_error *err);
 
 /* Least-squares quadratic y = c0 + c1 t + c2 t^2 through the trajectory's
  * column over t in [t1, t2]; returns the number of points (0: too few). */
@@ -65,6 +80,10 @@ int mbc_slip(const mbc_config *cfg, mbc_result *r); /* M/m = 1.1 e^{mu_s pi}: sl
 int mbc_pendulum(const mbc_config *cfg, mbc_result *r);
 int mbc_energy(const mbc_config *cfg, mbc_result *r);
 int mbc_energy_no_rod(const mbc_config *cfg, mbc_result *r);
+/* The case named atwood, atwood_tension, capstan_tension_ratio, capstan_pi,
+ * capstan_3pi, hold, slip, pendulum, energy or energy_no_rod: its r->pass,
+ * or -1 (r untouched) for any other name. */
+int mbc_run_named(const char *name, const mbc_config *cfg, mbc_result *r);
 /* Final drop of a case run at (N, dt) against (2N, dt) or (N, dt/2):
  * which = 'N' or 't'. base: the run's scenario strings. */
 int mbc_convergence(const mbc_config *cfg, const char *const *base, int nbase, char which,

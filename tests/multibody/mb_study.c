@@ -25,27 +25,7 @@ static void row(const mbc_result *r) {
 
 static int one_case(const char *name, const mbc_config *cfg) {
   mbc_result r;
-  if (strcmp(name, "atwood") == 0)
-    mbc_atwood(cfg, &r);
-  else if (strcmp(name, "atwood_tension") == 0)
-    mbc_atwood_tension(cfg, &r);
-  else if (strcmp(name, "capstan_tension_ratio") == 0)
-    mbc_capstan_tension_ratio(cfg, &r);
-  else if (strcmp(name, "capstan_pi") == 0)
-    mbc_capstan(cfg, 0, &r);
-  else if (strcmp(name, "capstan_3pi") == 0)
-    mbc_capstan(cfg, 1, &r);
-  else if (strcmp(name, "hold") == 0)
-    mbc_hold(cfg, &r);
-  else if (strcmp(name, "slip") == 0)
-    mbc_slip(cfg, &r);
-  else if (strcmp(name, "pendulum") == 0)
-    mbc_pendulum(cfg, &r);
-  else if (strcmp(name, "energy") == 0)
-    mbc_energy(cfg, &r);
-  else if (strcmp(name, "energy_no_rod") == 0)
-    mbc_energy_no_rod(cfg, &r);
-  else {
+  if (mbc_run_named(name, cfg, &r) < 0) {
     fprintf(stderr, "mb_study: unknown case %s\n", name);
     return 2;
   }

@@ -15,27 +15,7 @@ int main(int argc, char **argv) {
   const char *name = argv[1];
   mbc_config cfg = {(const char *const *)argv + 2, argc - 2};
   mbc_result r;
-  if (strcmp(name, "atwood") == 0)
-    mbc_atwood(&cfg, &r);
-  else if (strcmp(name, "atwood_tension") == 0)
-    mbc_atwood_tension(&cfg, &r);
-  else if (strcmp(name, "capstan_tension_ratio") == 0)
-    mbc_capstan_tension_ratio(&cfg, &r);
-  else if (strcmp(name, "capstan_pi") == 0)
-    mbc_capstan(&cfg, 0, &r);
-  else if (strcmp(name, "capstan_3pi") == 0)
-    mbc_capstan(&cfg, 1, &r);
-  else if (strcmp(name, "hold") == 0)
-    mbc_hold(&cfg, &r);
-  else if (strcmp(name, "slip") == 0)
-    mbc_slip(&cfg, &r);
-  else if (strcmp(name, "pendulum") == 0)
-    mbc_pendulum(&cfg, &r);
-  else if (strcmp(name, "energy") == 0)
-    mbc_energy(&cfg, &r);
-  else if (strcmp(name, "energy_no_rod") == 0)
-    mbc_energy_no_rod(&cfg, &r);
-  else if (strcmp(name, "convergence_N") == 0 || strcmp(name, "convergence_dt") == 0) {
+  if (strcmp(name, "convergence_N") == 0 || strcmp(name, "convergence_dt") == 0) {
     /* The default scenario (the looping run, M/m = 7.88) over its first
      * 0.04 s: dt against dt/2 at the defaults. */
     static const char *const base[] = {"run.t_end=0.04"};
@@ -53,7 +33,7 @@ int main(int argc, char **argv) {
                                        "string.mass=2e-5",  "release.theta0=0",
                                        "run.t_end=0.06",    "multibody.segments=120"};
     mbc_convergence(&cfg, base, 6, 'N', 0.01, &r);
-  } else {
+  } else if (mbc_run_named(name, &cfg, &r) < 0) {
     fprintf(stderr, "test_mb_case: unknown case %s\n", name);
     return 2;
   }

@@ -23,8 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mb_cases.h"
-#include "mb_internal.h"
+#include "mb_check.h"
 #include "rope_exact.h"
 
 #define G_STD 9.80665
@@ -32,38 +31,15 @@
   "reduced.preset=massive", "string.length=0.3", "release.free_length=0.2", "string.mass=0.006",   \
       "multibody.segments=180", "release.theta0=0", "bobs.m=0"
 
-static int failures;
-
-static void report(const char *name, double expected, double measured, double tol, int pass,
+/* A relative check: |measured / expected - 1| <= tol. */
+static void report(const char *name, double expected, double measured, double tol,
                    const char *note) {
+  double error = fabs(measured / expected - 1);
+  int pass = error <= tol;
   printf("%s %s: expected %.8g, measured %.8g, error %.4g (bound %.4g)\n  %s\n",
-         pass ? "ok  " : "FAIL", name, expected, measured, fabs(measured / expected - 1), tol,
-         note);
+         pass ? "ok  " : "FAIL", name, expected, measured, error, tol, note);
   if (!pass)
-    failures++;
-}
-
-static int build(lp_scenario *sc, const char *const *sets, int n, const mbc_config *cfg) {
-  lp_error err;
-  if (mbc_scenario(sc, sets, n, cfg, &err) != LP_OK) {
-    printf("FAIL scenario rejected: %s\n", err.msg);
-    failures++;
-    return -1;
-  }
-  return 0;
-}
-
-static int run(const lp_scenario *sc, lp_traj *tr, lp_run_summary *sum) {
-  lp_error err;
-  lp_error_clear(&err);
-  int rc = lp_multibody_traj_init(tr, &err);
-  if (rc == LP_OK)
-    rc = lp_multibody_run(sc, tr, sum, &err);
-  if (rc != LP_OK) {
-    printf("FAIL run failed (exit %d): %s\n", rc, err.msg);
-    failures++;
-  }
-  return rc;
+    mbt_failures++;
 }
 
 /* The chain's drape at release: the hanging lengths of both sides and the
@@ -109,53 +85,63 @@ static double column_at(const lp_traj *tr, const char *column, double t) {
   return NAN;
 }
 
-static void rope_cosh(const mbc_config *cfg) {
-  const char *sets[] = {ROPE_SETS, "bobs.M=0", "rod.mu=0", "rod.mu_static=0", "run.t_end=0.15"};
+/* A rope case's run: the scenario, the chain's drape as a rope, the
+ * trajectory and the summary. */
+typedef struct rope_run {
   lp_scenario sc;
   rope_exact p;
-  if (build(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg) || chain_rope(&sc, 0, &p))
-    return;
-  lp_traj tr = {0};
+  lp_traj tr;
   lp_run_summary sum;
-  if (run(&sc, &tr, &sum) == LP_OK) {
-    double x0 = 0.5 * (p.l0 - p.h0), k = sqrt(2 * G_STD / sc.string_length);
+} rope_run;
+
+/* Builds the scenario, takes the chain's drape as the rope (mu_e its
+ * friction) and runs it; LP_OK when the run completed. c->tr is to be freed
+ * either way. */
+static int run_rope(rope_run *c, const char *const *sets, int n, double mu_e,
+                    const mbc_config *cfg) {
+  memset(&c->tr, 0, sizeof c->tr);
+  if (mbt_scenario(&c->sc, sets, n, cfg) || chain_rope(&c->sc, mu_e, &c->p))
+    return -1;
+  return mbt_run(&c->sc, &c->tr, &c->sum);
+}
+
+static void rope_cosh(const mbc_config *cfg) {
+  const char *sets[] = {ROPE_SETS, "bobs.M=0", "rod.mu=0", "rod.mu_static=0", "run.t_end=0.15"};
+  rope_run c;
+  if (run_rope(&c, sets, MBC_COUNT(sets), 0, cfg) == LP_OK) {
+    const rope_exact *p = &c.p;
+    double x0 = 0.5 * (p->l0 - p->h0), k = sqrt(2 * G_STD / c.sc.string_length);
     for (int i = 0; i < 2; i++) {
       double t = i ? 0.15 : 0.1, want = x0 * (cosh(k * t) - 1);
-      double got = column_at(&tr, "heavy_y", t);
       char note[256];
       snprintf(note, sizeof note,
                "rope, no bobs, mu = 0: z = x0 (cosh kt - 1) at t = %.2f s, x0 = %.5g m "
                "(l0 %.5g m, h0 %.5g m), k = %.5g 1/s",
-               t, x0, p.l0, p.h0, k);
-      report("rope_cosh", want, got, 0.01, fabs(got / want - 1) <= 0.01, note);
+               t, x0, p->l0, p->h0, k);
+      report("rope_cosh", want, column_at(&c.tr, "heavy_y", t), 0.01, note);
     }
   }
-  lp_traj_free(&tr);
+  lp_traj_free(&c.tr);
 }
 
 static void rope_capstan(const mbc_config *cfg) {
   const char *sets[] = {ROPE_SETS, "bobs.M=0.02", "rod.mu=0.257", "rod.mu_static=0.257",
                         "run.t_end=0.12"};
-  lp_scenario sc;
-  rope_exact p;
-  if (build(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg) || chain_rope(&sc, 0.257, &p))
-    return;
-  lp_traj tr = {0};
-  lp_run_summary sum;
-  if (run(&sc, &tr, &sum) == LP_OK) {
+  rope_run c;
+  if (run_rope(&c, sets, MBC_COUNT(sets), 0.257, cfg) == LP_OK) {
+    const rope_exact *p = &c.p;
     for (int i = 0; i < 2; i++) {
-      double t = i ? 0.12 : 0.08, want = rope_position(&p, t, p.l0);
-      double got = column_at(&tr, "heavy_y", t);
+      double t = i ? 0.12 : 0.08, want = rope_position(p, t, p->l0);
       char note[256];
       snprintf(note, sizeof note,
                "heavy rope (lambda %.3g kg/m) with M = %.3g kg and no light bob, mu = 0.257: "
                "z(t = %.2f s) of the exact capstan of the moving rope (centripetal load "
                "delta z / D0 = %.3f)",
-               p.lambda, p.M, t, p.delta * want / p.D0);
-      report("rope_capstan", want, got, 0.02, fabs(got / want - 1) <= 0.02, note);
+               p->lambda, p->M, t, p->delta * want / p->D0);
+      report("rope_capstan", want, column_at(&c.tr, "heavy_y", t), 0.02, note);
     }
   }
-  lp_traj_free(&tr);
+  lp_traj_free(&c.tr);
 }
 
 /* The heavy string's static limit: the hanging side's weight the rod holds
@@ -164,7 +150,7 @@ static void rope_hold(const mbc_config *cfg, double factor) {
   lp_scenario sc;
   rope_exact p;
   const char *probe[] = {ROPE_SETS};
-  if (build(&sc, probe, (int)(sizeof probe / sizeof probe[0]), cfg) || chain_rope(&sc, 0.3, &p))
+  if (mbt_scenario(&sc, probe, MBC_COUNT(probe), cfg) || chain_rope(&sc, 0.3, &p))
     return;
   const double mu_s = 0.3, e = exp(mu_s * M_PI), g = G_STD;
   double hi = p.lambda * p.l0 * g * e + 2 * mu_s * p.lambda * p.r * g * (e + 1) / (1 + mu_s * mu_s);
@@ -172,11 +158,11 @@ static void rope_hold(const mbc_config *cfg, double factor) {
   char mset[64];
   snprintf(mset, sizeof mset, "bobs.M=%.17g", M);
   const char *sets[] = {ROPE_SETS, mset, "rod.mu=0.257", "rod.mu_static=0.3", "run.t_end=0.2"};
-  if (build(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg))
+  if (mbt_scenario(&sc, sets, MBC_COUNT(sets), cfg))
     return;
   lp_traj tr = {0};
   lp_run_summary sum;
-  if (run(&sc, &tr, &sum) == LP_OK) {
+  if (mbt_run(&sc, &tr, &sum) == LP_OK) {
     double drop = fmax(sum.max_drop, sum.final_drop);
     char note[256];
     snprintf(note, sizeof note,
@@ -186,7 +172,7 @@ static void rope_hold(const mbc_config *cfg, double factor) {
     int pass = factor < 1 ? drop < 1e-3 : drop > 1e-2;
     printf("%s %s: drop %.4g m\n  %s\n", pass ? "ok  " : "FAIL",
            factor < 1 ? "rope_hold" : "rope_slip", drop, note);
-    failures += !pass;
+    mbt_failures += !pass;
   }
   lp_traj_free(&tr);
 }
@@ -202,11 +188,11 @@ static void energy(const mbc_config *cfg) {
                         "rod.mu_static=0",
                         "run.t_end=0.25"};
   lp_scenario sc;
-  if (build(&sc, sets, (int)(sizeof sets / sizeof sets[0]), cfg))
+  if (mbt_scenario(&sc, sets, MBC_COUNT(sets), cfg))
     return;
   lp_traj tr = {0};
   lp_run_summary sum;
-  if (run(&sc, &tr, &sum) == LP_OK) {
+  if (mbt_run(&sc, &tr, &sum) == LP_OK) {
     double scale = (sc.heavy_mass + sc.light_mass + lp_mb_string_mass(&sc)) * sc.g * sc.free_length;
     double change = lp_summary_get(&sum, "energy_change", NAN);
     char note[256];
@@ -217,7 +203,7 @@ static void energy(const mbc_config *cfg) {
     int pass = fabs(change / scale) <= 0.01 && sum.max_wrap > lp_release_wrap(&sc) + 1;
     printf("%s energy: change %.4g J, %.3g of the scale (bound 0.01)\n  %s\n",
            pass ? "ok  " : "FAIL", change, change / scale, note);
-    failures += !pass;
+    mbt_failures += !pass;
   }
   lp_traj_free(&tr);
 }
@@ -244,5 +230,5 @@ int main(int argc, char **argv) {
     fprintf(stderr, "test_mb_heavy: unknown case %s\n", c);
     return 2;
   }
-  return failures ? 1 : 0;
+  return mbt_failures ? 1 : 0;
 }

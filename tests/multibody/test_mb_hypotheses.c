@@ -12,21 +12,11 @@
 #include <string.h>
 
 #include "drag.h"
-#include "mb_cases.h"
-#include "mb_internal.h"
+#include "mb_check.h"
 #include "thick_wrap.h"
 
-static int failures;
-
-#define CHECK(cond, ...)                                                                           \
-  do {                                                                                             \
-    int ok_ = (cond);                                                                              \
-    printf("%s ", ok_ ? "ok  " : "FAIL");                                                          \
-    printf(__VA_ARGS__);                                                                           \
-    printf("\n");                                                                                  \
-    if (!ok_)                                                                                      \
-      failures++;                                                                                  \
-  } while (0)
+/* Every check prints its line, ok or FAIL, and counts its failure. */
+#define CHECK mbt_check
 
 #define LIGHT_MASS 0.0039
 #define G_STD 9.80665
@@ -35,23 +25,7 @@ static const mbc_config *extra; /* the command line's overrides, applied last */
 
 /* A scenario from the experiment's base, the case's settings, then extra. */
 static int scenario(lp_scenario *sc, const char *const *sets, int n) {
-  lp_error err;
-  if (mbc_scenario(sc, sets, n, extra, &err) != LP_OK) {
-    CHECK(0, "scenario rejected: %s", err.msg);
-    return -1;
-  }
-  return 0;
-}
-
-static int run(const lp_scenario *sc, lp_traj *tr, lp_run_summary *sum) {
-  lp_error err;
-  lp_error_clear(&err);
-  int rc = lp_multibody_traj_init(tr, &err);
-  if (rc == LP_OK)
-    rc = lp_multibody_run(sc, tr, sum, &err);
-  if (rc != LP_OK)
-    CHECK(0, "run failed (exit %d): %s", rc, err.msg);
-  return rc;
+  return mbt_scenario(sc, sets, n, extra);
 }
 
 static double column_at(const lp_traj *tr, const char *name, size_t row) {
@@ -190,32 +164,21 @@ static void check_arc(void) {
  * the string's length conserved: the free side's extra string taken from the
  * heavy side. */
 static void check_bent_release(double theta0, double bend, int n, const char *contact) {
-  char th[64], segs[64], cp[64], bd[64];
-  snprintf(th, sizeof th, "release.theta0=%.17g", theta0);
-  snprintf(segs, sizeof segs, "multibody.segments=%d", n);
-  snprintf(cp, sizeof cp, "multibody.contact_point=%s", contact);
+  /* The straight release's settings, then the same with the bend. */
+  mbt_release rs;
+  mbt_release_sets(&rs, theta0, n, contact);
+  char bd[64];
   snprintf(bd, sizeof bd, "release.bend=%.17g", bend);
-  const char *chain =
-      strcmp(contact, "joint") == 0 ? "multibody.chain=beads" : "multibody.chain=capsules";
-  const char *sets_straight[] = {th, segs, cp, chain};
-  const char *sets_bent[] = {th, segs, cp, chain, bd};
+  rs.sets[4] = bd;
   lp_scenario s0, s1;
-  if (scenario(&s0, sets_straight, 4) || scenario(&s1, sets_bent, 5))
-    return;
   lp_mb_geometry g;
-  lp_error err;
-  if (lp_mb_geometry_from(&s1, &g, &err) != LP_OK) {
-    CHECK(0, "geometry: %s", err.msg);
+  if (scenario(&s0, rs.sets, 4) || scenario(&s1, rs.sets, 5) || mbt_geometry(&s1, &g))
     return;
-  }
-  double(*p0)[3] = malloc(sizeof(double[3]) * (size_t)(n + 1));
-  double(*p1)[3] = malloc(sizeof(double[3]) * (size_t)(n + 1));
   double h0, h1;
-  if (lp_mb_release_points(&s0, &g, p0, &h0, &err) != LP_OK ||
-      lp_mb_release_points(&s1, &g, p1, &h1, &err) != LP_OK) {
-    CHECK(0, "release: %s", err.msg);
+  double(*p0)[3] = mbt_release_points(&s0, &g, &h0);
+  double(*p1)[3] = p0 ? mbt_release_points(&s1, &g, &h1) : NULL;
+  if (!p1) {
     free(p0);
-    free(p1);
     return;
   }
   const double s = g.seg_len, rc = g.r_contact;
@@ -306,14 +269,14 @@ static void drag_terminal(void) {
                         "rod.mu_static=0",       "run.t_end=0.18",          "air.drag=true",
                         "air.density=400",       "air.string_cd=0"};
   lp_scenario sc;
-  if (scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0])))
+  if (scenario(&sc, sets, MBC_COUNT(sets)))
     return;
   double rh = lp_bob_radius(M, 0, sc.bob_density), rl = lp_bob_radius(m, 0, sc.bob_density);
   double k = 0.5 * rho * cd * M_PI * (rh * rh + rl * rl);
   double vt = sqrt((M - m) * G_STD / k), a = (M - m) * G_STD / (M + m);
   lp_traj tr = {0};
   lp_run_summary sum;
-  if (run(&sc, &tr, &sum) == LP_OK) {
+  if (mbt_run(&sc, &tr, &sum) == LP_OK) {
     double worst = 0, no_drag = 0, vmean = 0, vwant = 0;
     int nv = 0;
     for (size_t i = 0; i < tr.nrows; i++) {
@@ -355,15 +318,9 @@ static void drag_power(const char *chain) {
                         "multibody.segments=120", "air.drag=true",
                         "air.bob_cd=0",           ch};
   lp_scenario sc;
-  lp_error err;
-  if (scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0])))
-    return;
   mb_sim s;
-  if (mb_sim_create(&s, &sc, &err) != LP_OK) {
-    CHECK(0, "sim: %s", err.msg);
-    mb_sim_destroy(&s);
+  if (mbt_sim(&s, &sc, sets, MBC_COUNT(sets), extra))
     return;
-  }
   const int n = s.n;
   double bob[3], p[3];
   mb_joint_point(&s, n, bob);
@@ -402,24 +359,13 @@ static void drag_energy(void) {
   /* The pendulum swinging 0.5 rad on 0.3 m (the energy case), mu = 0, air 20
    * times denser than air so that its work is a fifth of the swing's energy:
    * energy change = drag work (the chain's own drift there is 0.1%). */
-  const char *sets[] = {"string.length=0.35",
-                        "release.free_length=0.3",
-                        "string.mass=2.09e-4",
-                        "release.theta0=0.5",
-                        "rod.mu=0",
-                        "rod.mu_static=0",
-                        "multibody.heavy_fixed=true",
-                        "multibody.segments=60",
-                        "multibody.dt=2.5e-4",
-                        "run.t_end=1.0",
-                        "air.drag=true",
-                        "air.density=20"};
+  const char *sets[] = {MBC_SWING_SETS, "air.drag=true", "air.density=20"};
   lp_scenario sc;
-  if (scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0])))
+  if (scenario(&sc, sets, MBC_COUNT(sets)))
     return;
   lp_traj tr = {0};
   lp_run_summary sum;
-  if (run(&sc, &tr, &sum) == LP_OK) {
+  if (mbt_run(&sc, &tr, &sum) == LP_OK) {
     double de = lp_summary_get(&sum, "energy_change", NAN);
     double w = lp_summary_get(&sum, "drag_work", NAN);
     double swing = LIGHT_MASS * G_STD * 0.3 * (1 - cos(0.5));
@@ -429,6 +375,13 @@ static void drag_energy(void) {
           de, w, -100 * w / swing, swing, fabs(de / w - 1));
   }
   lp_traj_free(&tr);
+}
+
+/* The string's drag: its power on both chains, then its work on a swing. */
+static void drag_string(void) {
+  drag_power("beads");
+  drag_power("capsules");
+  drag_energy();
 }
 
 /* ---------- the elastic string ---------- */
@@ -467,7 +420,7 @@ static void elastic_spring(void) {
   lp_run_summary sum;
   if (scenario(&sc, base, nbase))
     return;
-  if (run(&sc, &tr, &sum) == LP_OK) {
+  if (mbt_run(&sc, &tr, &sum) == LP_OK) {
     double y0 = column_at(&tr, "light_y", 0), lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < tr.nrows; i++) {
       double x = y0 - column_at(&tr, "light_y", i);
@@ -500,7 +453,7 @@ static void elastic_spring(void) {
   if (scenario(&sc, damped, nbase))
     return;
   memset(&tr, 0, sizeof tr);
-  if (run(&sc, &tr, &sum) == LP_OK) {
+  if (mbt_run(&sc, &tr, &sum) == LP_OK) {
     double y0 = column_at(&tr, "light_y", 0), wd = w * sqrt(1 - zeta * zeta), ss = 0;
     size_t last = tr.nrows - 1;
     for (size_t i = 0; i < tr.nrows; i++) {
@@ -576,20 +529,15 @@ static void thick_wrap_turns(void) {
                         "string.mass=1.8e-4", "multibody.segments=110",
                         "bobs.M=0.156",       "string.thick_wrap=true"};
   lp_scenario sc;
-  lp_error err;
-  if (scenario(&sc, sets, (int)(sizeof sets / sizeof sets[0])))
-    return;
   mb_sim s;
-  if (mb_sim_create(&s, &sc, &err) != LP_OK) {
-    CHECK(0, "sim: %s", err.msg);
-    mb_sim_destroy(&s);
+  if (mbt_sim(&s, &sc, sets, MBC_COUNT(sets), extra))
     return;
-  }
   double t = drive(&s, 0.3, 2 * M_PI + 2.5);
   if (t < 0) {
     mb_sim_destroy(&s);
     return;
   }
+  lp_error err;
   lp_error_clear(&err);
   if (mb_collide(&s, &err) != LP_OK) { /* this instant's contacts and layers */
     CHECK(0, "collide: %s", err.msg);
@@ -674,26 +622,25 @@ int main(int argc, char **argv) {
     printf("FAIL: ODE did not initialise\n");
     return 1;
   }
-  if (strcmp(name, "pure") == 0)
-    pure();
-  else if (strcmp(name, "bend_geometry") == 0)
-    bend_geometry();
-  else if (strcmp(name, "drag_terminal") == 0)
-    drag_terminal();
-  else if (strcmp(name, "drag_string") == 0) {
-    drag_power("beads");
-    drag_power("capsules");
-    drag_energy();
-  } else if (strcmp(name, "elastic_spring") == 0)
-    elastic_spring();
-  else if (strcmp(name, "thick_wrap_turns") == 0)
-    thick_wrap_turns();
-  else {
+  static const struct {
+    const char *name;
+    void (*run)(void);
+  } cases[] = {{"pure", pure},
+               {"bend_geometry", bend_geometry},
+               {"drag_terminal", drag_terminal},
+               {"drag_string", drag_string},
+               {"elastic_spring", elastic_spring},
+               {"thick_wrap_turns", thick_wrap_turns}};
+  size_t i = 0;
+  while (i < sizeof cases / sizeof cases[0] && strcmp(name, cases[i].name) != 0)
+    i++;
+  if (i == sizeof cases / sizeof cases[0]) {
     fprintf(stderr, "test_mb_hypotheses: unknown case %s\n", name);
     return 2;
   }
+  cases[i].run();
   dCloseODE();
-  printf("test_mb_hypotheses %s: %s (%d failure%s)\n", name, failures ? "FAILED" : "passed",
-         failures, failures == 1 ? "" : "s");
-  return failures ? 1 : 0;
+  printf("test_mb_hypotheses %s: %s (%d failure%s)\n", name, mbt_failures ? "FAILED" : "passed",
+         mbt_failures, mbt_failures == 1 ? "" : "s");
+  return mbt_failures ? 1 : 0;
 }

@@ -6,15 +6,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mb_cases.h"
-#include "mb_internal.h"
+#include "mb_check.h"
 
-static int failures;
-
+/* Quiet on a pass: the drape and friction checks run by the hundred. */
 #define CHECK(cond, ...)                                                                           \
   do {                                                                                             \
     if (!(cond)) {                                                                                 \
-      failures++;                                                                                  \
+      mbt_failures++;                                                                              \
       printf("FAIL %s:%d: ", __FILE__, __LINE__);                                                  \
       printf(__VA_ARGS__);                                                                         \
       printf("\n");                                                                                \
@@ -29,32 +27,17 @@ static double axis_distance(const double *a, const double *b) {
 }
 
 static void check_drape(double theta0, int n, const char *contact) {
-  char th[64], segs[64], cp[64];
-  snprintf(th, sizeof th, "release.theta0=%.17g", theta0);
-  snprintf(segs, sizeof segs, "multibody.segments=%d", n);
-  snprintf(cp, sizeof cp, "multibody.contact_point=%s", contact);
-  /* the drape is the chain's either way; only capsules take off-joint contacts */
-  const char *chain =
-      strcmp(contact, "joint") == 0 ? "multibody.chain=beads" : "multibody.chain=capsules";
-  const char *sets[] = {th, segs, cp, chain};
+  /* the drape is the chain's either way (mbt_release_sets picks the chain) */
+  mbt_release rs;
+  mbt_release_sets(&rs, theta0, n, contact);
   lp_scenario sc;
-  lp_error err;
-  if (mbc_scenario(&sc, sets, 4, NULL, &err) != LP_OK) {
-    CHECK(0, "scenario rejected: %s", err.msg);
-    return;
-  }
   lp_mb_geometry g;
-  if (lp_mb_geometry_from(&sc, &g, &err) != LP_OK) {
-    CHECK(0, "geometry rejected: %s", err.msg);
+  if (mbt_scenario(&sc, rs.sets, 4, NULL) || mbt_geometry(&sc, &g))
     return;
-  }
-  double(*p)[3] = malloc(sizeof(double[3]) * (size_t)(n + 1));
   double heavy;
-  if (lp_mb_release_points(&sc, &g, p, &heavy, &err) != LP_OK) {
-    CHECK(0, "release rejected: %s", err.msg);
-    free(p);
+  double(*p)[3] = mbt_release_points(&sc, &g, &heavy);
+  if (!p)
     return;
-  }
   const double s = sc.string_length / n;
   const double rc = sc.rod_radius + sc.string_radius - sc.multibody.surface_layer;
   const double sigma0 = M_PI + theta0;
@@ -113,17 +96,9 @@ static void check_chain(const char *chain) {
   snprintf(set, sizeof set, "multibody.chain=%s", chain);
   const char *sets[] = {set};
   lp_scenario sc;
-  lp_error err;
-  if (mbc_scenario(&sc, sets, 1, NULL, &err) != LP_OK) {
-    CHECK(0, "scenario rejected: %s", err.msg);
-    return;
-  }
   mb_sim s;
-  if (mb_sim_create(&s, &sc, &err) != LP_OK) {
-    CHECK(0, "%s chain not built: %s", chain, err.msg);
-    mb_sim_destroy(&s);
+  if (mbt_sim(&s, &sc, sets, 1, NULL))
     return;
-  }
   double total = 0;
   for (int i = 0; i < s.nbodies; i++) {
     dMass m;
@@ -196,7 +171,7 @@ int main(void) {
   double r[2] = {0.5, 0}, v[2] = {0, -1}; /* bob at +x moving down: winding, theta grows */
   CHECK(fabs(lp_mb_theta_rate(r, v) - 2.0) < 1e-15, "theta rate %g", lp_mb_theta_rate(r, v));
 
-  printf("test_mb_release: %s (%d failure%s)\n", failures ? "FAILED" : "passed", failures,
-         failures == 1 ? "" : "s");
-  return failures ? 1 : 0;
+  printf("test_mb_release: %s (%d failure%s)\n", mbt_failures ? "FAILED" : "passed", mbt_failures,
+         mbt_failures == 1 ? "" : "s");
+  return mbt_failures ? 1 : 0;
 }
