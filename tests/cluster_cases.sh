@@ -24,6 +24,17 @@ set -u
 lp=$1 job_script=$2 case=$3
 skip() { echo "skipped: $*"; exit 77; }
 fail() { echo "FAIL: $*"; exit 1; }
+# wait_until TENTHS COMMAND...: tries COMMAND every 0.1 s, up to TENTHS times,
+# and once more at the end: its status then.
+wait_until() {
+  local tenths=$1
+  shift
+  for _ in $(seq "$tenths"); do
+    "$@" && return 0
+    sleep 0.1
+  done
+  "$@"
+}
 
 # --propagation unchanged: in a chroot / is no mount point, and making it
 # private fails; the new /proc is made private by hand below instead.
@@ -110,6 +121,7 @@ stop_cluster() {
 }
 trap stop_cluster EXIT
 
+node_idle() { [ "$(sinfo -h -o %T 2> /dev/null)" = idle ]; }
 start_cluster() {
   dd if=/dev/urandom of="$dir/munge.key" bs=1024 count=1 status=none
   chmod 400 "$dir/munge.key"
@@ -154,20 +166,12 @@ EOF
   # task/none here), and finding a version needs /sys/fs/cgroup, which a bare
   # chroot lacks: name the version, so that nothing is looked for.
   printf 'CgroupPlugin=cgroup/v1\nCgroupMountpoint=%s/cgroup\n' "$dir" > "$dir/cgroup.conf"
-  for _ in $(seq 50); do
-    [ -S "$dir/munge.sock" ] && break
-    sleep 0.1
-  done
-  [ -S "$dir/munge.sock" ] || fail "munged did not start"
+  wait_until 50 test -S "$dir/munge.sock" || fail "munged did not start"
   slurmctld -D -i > /dev/null 2>&1 &
   daemons+=($!)
   slurmd -D > /dev/null 2>&1 &
   daemons+=($!)
-  for _ in $(seq 300); do
-    [ "$(sinfo -h -o %T 2> /dev/null)" = idle ] && break
-    sleep 0.1
-  done
-  [ "$(sinfo -h -o %T 2> /dev/null)" = idle ] || fail "the node did not come up"
+  wait_until 300 node_idle || fail "the node did not come up"
   # Loopback only: every listening TCP socket in this namespace is on it or
   # on this namespace's wildcard, which only the loopback device serves.
   [ "$(ip -o link show | grep -cv ': lo:')" = 0 ] || fail "a device other than lo"
@@ -185,6 +189,8 @@ wait_jobs() {
   fail "jobs still queued after $limit s"
 }
 task_state() { scontrol show job "$1" -o 2> /dev/null | grep -o 'JobState=[A-Z_]*' | head -1; }
+# task_is TASK STATE: the array task TASK is in Slurm's STATE.
+task_is() { [ "$(task_state "$1")" = "JobState=$2" ]; }
 # The pid of the lp process writing PART (this PID namespace holds only ours).
 lp_pid_of() {
   for p in /proc/[0-9]*; do
@@ -203,6 +209,25 @@ wait_rows() {
     sleep 0.02
   done
   fail "$part.journal did not reach $rows rows"
+}
+# signal_task SIGNAL K: SIGNAL to the lp of array task K (writing red/partK.csv)
+# once its journal holds 300 rows; pid is that lp's.
+signal_task() {
+  wait_rows "red/part$2.csv" 300
+  pid=$(lp_pid_of "red/part$2.csv")
+  [ -n "$pid" ] || fail "no lp process for task $2"
+  kill -"$1" "$pid"
+}
+# submit_cvode_grid TASKS MUS: 100 mass ratios by MUS values of mu on CVODE
+# Adams (2.8x slower than the default Dormand-Prince), so that each task runs
+# for seconds, long enough to be hit mid-run: swept whole into all.csv (what
+# the shards must merge to), then submitted as an array of TASKS tasks into
+# red/; jid is the array's.
+submit_cvode_grid() {
+  local grid=(--preset corrected --set reduced.method=cvode --vary bobs.mass_ratio=3:40:100
+              --vary rod.mu=0.05:0.5:"$2")
+  "$lp" sweep "${grid[@]}" --threads 2 --out all.csv > /dev/null || fail "unsharded sweep"
+  jid=$(submit --array=1-"$1" "$job_script" --lp "$lp" --dir red "${grid[@]}")
 }
 # Requeued jobs are held back by Slurm for a while: start them now.
 start_now() { scontrol update JobId="$1" StartTime=now || fail "cannot release $1"; }
@@ -230,31 +255,15 @@ case $case in
     [ "$(grep -c ',completed,' mb/sweep.csv)" -ge 4 ] || fail "the multibody points did not complete"
     echo "ok: 4 reduced and 2 multibody array tasks, merged by dependent jobs, byte-identical ($(elapsed) s)" ;;
   requeue)
-    # CVODE Adams (2.8x slower than the default Dormand-Prince) and 40,000
-    # points: each task runs for seconds, long enough to be hit mid-run.
-    grid=(--preset corrected --set reduced.method=cvode --vary bobs.mass_ratio=3:40:100
-          --vary rod.mu=0.05:0.5:400)
-    "$lp" sweep "${grid[@]}" --threads 2 --out all.csv > /dev/null || fail "unsharded sweep"
-    jid=$(submit --array=1-4 "$job_script" --lp "$lp" --dir red "${grid[@]}")
+    submit_cvode_grid 4 400 # 40,000 points
     # Task 2: its lp killed outright (a lost process), the task fails.
-    wait_rows red/part2.csv 300
-    pid=$(lp_pid_of red/part2.csv)
-    [ -n "$pid" ] || fail "no lp process for task 2"
-    kill -KILL "$pid"
+    signal_task KILL 2
     # Task 3: SIGUSR1 to its batch shell, which stops lp and requeues the task.
     wait_rows red/part3.csv 300
     scancel --signal=USR1 --batch "${jid}_3" || fail "scancel --signal=USR1 of task 3"
-    for _ in $(seq 100); do
-      [ "$(task_state "${jid}_3")" = JobState=PENDING ] && break
-      sleep 0.1
-    done
-    [ "$(task_state "${jid}_3")" = JobState=PENDING ] || fail "task 3 did not requeue itself"
+    wait_until 100 task_is "${jid}_3" PENDING || fail "task 3 did not requeue itself"
     start_now "${jid}_3"
-    for _ in $(seq 300); do
-      [ "$(task_state "${jid}_2")" = JobState=FAILED ] && break
-      sleep 0.1
-    done
-    [ "$(task_state "${jid}_2")" = JobState=FAILED ] || fail "task 2: $(task_state "${jid}_2"), want FAILED"
+    wait_until 300 task_is "${jid}_2" FAILED || fail "task 2: $(task_state "${jid}_2"), want FAILED"
     rows=$(($(wc -l < red/part2.csv.journal) - 1))
     wait_jobs 180
     [ -f red/part2.csv ] && fail "the killed task left a part"
@@ -275,20 +284,10 @@ case $case in
     cmp all.csv merged.csv || fail "the merge after the requeues differs from the unsharded sweep"
     echo "ok: task 2 killed after $rows rows and requeued, task 3 requeued itself on SIGUSR1; both resumed, merge byte-identical ($(elapsed) s)" ;;
   merge_incomplete)
-    grid=(--preset corrected --set reduced.method=cvode --vary bobs.mass_ratio=3:40:100
-          --vary rod.mu=0.05:0.5:100)
-    "$lp" sweep "${grid[@]}" --threads 2 --out all.csv > /dev/null || fail "unsharded sweep"
-    jid=$(submit --array=1-2 "$job_script" --lp "$lp" --dir red "${grid[@]}")
-    wait_rows red/part2.csv 300
-    pid=$(lp_pid_of red/part2.csv)
-    [ -n "$pid" ] || fail "no lp process for task 2"
-    kill -STOP "$pid"
-    for _ in $(seq 300); do
-      [ -f red/part1.csv ] && break
-      sleep 0.1
-    done
-    [ -f red/part1.csv ] || fail "task 1 did not finish"
-    [ "$(task_state "${jid}_2")" = JobState=RUNNING ] || fail "task 2 is not running"
+    submit_cvode_grid 2 100 # 10,000 points
+    signal_task STOP 2
+    wait_until 300 test -f red/part1.csv || fail "task 1 did not finish"
+    task_is "${jid}_2" RUNNING || fail "task 2 is not running"
     "$lp" sweep merge --out m.csv red/part*.csv 2> err.txt
     rc=$?
     cat err.txt

@@ -5,13 +5,14 @@
 # Needs root for mount; exits 77 (skipped) where mounting is impossible.
 set -u
 lp=$1 case=$2
+# shellcheck source=tests/case_lib.sh
+. "$(dirname "$0")/case_lib.sh"
 dir=$(mktemp -d)
 mnt="$dir/mnt"
 mkdir -p "$mnt"
 cd "$dir" || exit 2
 cleanup() { umount "$mnt" 2>/dev/null; rm -rf "$dir"; }
 trap cleanup EXIT
-fail() { echo "FAIL: $*"; exit 1; }
 mount_tmpfs() {
   mount -t tmpfs -o "$1" tmpfs "$mnt" 2>/dev/null || { echo "skipped: cannot mount a tmpfs here"; exit 77; }
 }
@@ -44,17 +45,9 @@ case $case in
     [ $? = 2 ] && grep -q "cannot create directory: Read-only file system" err.txt || fail "paper"
     echo "ok: read-only output gives exit 2 and changes nothing" ;;
   sweep_sigterm)
-
     grid=(--preset corrected --vary bobs.mass_ratio=3:40:100 --vary rod.mu=0.05:0.5:100)
-    "$lp" sweep "${grid[@]}" --threads 2 --out s.csv > /dev/null &
-    pid=$!
-    for _ in $(seq 100); do
-      [ -f s.csv.journal ] && [ "$(wc -l < s.csv.journal)" -gt 500 ] && break
-      sleep 0.05
-    done
-    kill -TERM $pid; wait $pid
-    rc=$?
-    [ $rc -ne 0 ] || fail "the sweep finished before SIGTERM"
+    interrupt_sweep TERM s.csv 500 "${grid[@]}"
+    [ "$rc" -ne 0 ] || fail "the sweep finished before SIGTERM"
     [ -e s.csv ] && fail "partial s.csv after SIGTERM"
     ls s.csv.tmp* 2> /dev/null && fail "temporary output left behind"
     rows=$(($(wc -l < s.csv.journal) - 1))

@@ -9,10 +9,9 @@
 #   output_probe.sh LP CASE
 set -u
 lp=$1 case=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir" || exit 2
-fail() { echo "FAIL: $*"; exit 1; }
+# shellcheck source=tests/case_lib.sh
+. "$(dirname "$0")/case_lib.sh"
+in_temp_dir
 echo "not a directory" > file
 hdr="t,heavy_y,heavy_vy,light_x,light_y,theta,theta_dot,free_length,wrap_angle,tension_heavy"
 printf '%s\n0,0,0,0.5,0,-1.57,0,0.5,1.57,0.3\n0.1,-0.01,-0.2,0.5,-0.1,-1.2,1,0.49,1.9,0.3\n' \

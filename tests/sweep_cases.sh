@@ -7,10 +7,9 @@
 #   failures  a bad point is a row with its status and message; the others run
 set -u
 lp=$1 case=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir" || exit 2
-fail() { echo "FAIL: $*"; exit 1; }
+# shellcheck source=tests/case_lib.sh
+. "$(dirname "$0")/case_lib.sh"
+in_temp_dir
 grid=(--preset corrected --vary bobs.mass_ratio=3:40:25 --vary rod.mu=0.05:0.5:16)
 case $case in
   threads)
@@ -45,15 +44,8 @@ case $case in
   resume)
     big=(--preset corrected --vary bobs.mass_ratio=3:40:200 --vary rod.mu=0.05:0.5:100)
     "$lp" sweep "${big[@]}" --threads 1 --out full.csv > /dev/null || fail "uninterrupted sweep"
-    "$lp" sweep "${big[@]}" --threads 2 --out cut.csv > /dev/null &
-    pid=$!
-    for _ in $(seq 100); do
-      [ -f cut.csv.journal ] && [ "$(wc -l < cut.csv.journal)" -gt 2000 ] && break
-      sleep 0.05
-    done
-    kill -INT $pid; wait $pid
-    rc=$?
-    [ $rc -ne 0 ] || fail "the sweep finished before it could be interrupted"
+    interrupt_sweep INT cut.csv 2000 "${big[@]}"
+    [ "$rc" -ne 0 ] || fail "the sweep finished before it could be interrupted"
     [ -f cut.csv ] && fail "an interrupted sweep left a partial cut.csv"
     rows=$(($(wc -l < cut.csv.journal) - 1))
     [ $rows -gt 0 ] && [ $rows -lt 20000 ] || fail "journal holds $rows rows"
