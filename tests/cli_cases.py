@@ -51,6 +51,12 @@ def fit_bad(name, pattern, cmd, files=None):
                 absent="out/fit.json out/fit.png")
 
 
+def no_output(name, rc, pattern, cmd):
+    """A run lp must refuse (exit 2) or fail (exit 3) without writing its
+    trajectory: cmd is given --out t.csv, which must not appear."""
+    return case(name, rc, pattern, cmd + " --out t.csv", absent="t.csv")
+
+
 CASES = [
     bad_ini('input.unknown_section', r's.ini:3: \[bogus\] x: unknown section \[bogus\]', '[rod]\n[bogus]\nx = 1\n'),
     bad_ini('input.unknown_key', r's.ini:3: \[rod\] foo: unknown key', '[rod]\nradius = 0.003\nfoo = 1\n'),
@@ -78,23 +84,23 @@ CASES = [
     bad_ini('input.not_ini', 's.ini:1: malformed line', 'this is not ini\n'),
     bad_ini('input.light_mass_zero_needs_massive', r's.ini:2: \[bobs\] m: light bob mass must be > 0 kg \(got 0\). m = 0, a string with no light bob, needs reduced.preset = massive', '[bobs]\nm = 0\n'),
     bad_ini('input.heavy_mass_zero_needs_massive', r's.ini:2: \[bobs\] M: heavy bob mass must be > 0 kg \(got 0\). M = 0, a rope with no heavy bob, needs reduced.preset = massive', '[bobs]\nM = 0\n'),
-    case('input.massive_light_mass_negative', 2, r'--set bobs.m \(argument 5\): light bob mass must be >= 0 kg \(got -1\)', 'reduced --preset massive --set bobs.m=-1 --out t.csv', absent='t.csv'),
-    case('input.massive_no_light_bob_no_string', 2, r'--set string.mass \(argument 7\): with bobs.m = 0 the string is the whole light side', 'reduced --preset massive --set bobs.m=0 --set string.mass=0 --set string.linear_density=0 --out t.csv', absent='t.csv'),
+    no_output('input.massive_light_mass_negative', 2, r'--set bobs.m \(argument 5\): light bob mass must be >= 0 kg \(got -1\)', 'reduced --preset massive --set bobs.m=-1'),
+    no_output('input.massive_no_light_bob_no_string', 2, r'--set string.mass \(argument 7\): with bobs.m = 0 the string is the whole light side', 'reduced --preset massive --set bobs.m=0 --set string.mass=0 --set string.linear_density=0'),
     case('input.massive_no_bobs_runs', 0, r'reduced \(massive, arkode-dp\)', 'reduced --preset massive --set bobs.m=0 --set bobs.M=0 --set release.theta0=0 --set run.t_end=0.1 --out t.csv'),
-    case('input.capsules_need_light_bob', 2, r'--set bobs.m \(argument 5\): bobs.m = 0 needs multibody.chain = beads', 'multibody --preset massive --set bobs.m=0 --set multibody.chain=capsules --out t.csv', absent='t.csv'),
-    case('input.set_negative_mass', 2, r'--set bobs.m \(argument 3\): light bob mass must be > 0', 'reduced --set bobs.m=-1 --out t.csv', absent='t.csv'),
-    case('input.set_unknown_key', 2, r"--set rod.diameter \(argument 3\): unknown key 'diameter'", 'reduced --set rod.diameter=1 --out t.csv', absent='t.csv'),
-    case('input.set_malformed', 2, 'expected section.key=value', 'reduced --set radius=1 --out t.csv', absent='t.csv'),
+    no_output('input.capsules_need_light_bob', 2, r'--set bobs.m \(argument 5\): bobs.m = 0 needs multibody.chain = beads', 'multibody --preset massive --set bobs.m=0 --set multibody.chain=capsules'),
+    no_output('input.set_negative_mass', 2, r'--set bobs.m \(argument 3\): light bob mass must be > 0', 'reduced --set bobs.m=-1'),
+    no_output('input.set_unknown_key', 2, r"--set rod.diameter \(argument 3\): unknown key 'diameter'", 'reduced --set rod.diameter=1'),
+    no_output('input.set_malformed', 2, 'expected section.key=value', 'reduced --set radius=1'),
     case('input.set_overrides_file', 2, r'--set run.t_end \(argument 5\): t_end must be > 0', 'reduced --scenario s.ini --set run.t_end=0 --out t.csv', files={'s.ini': '[run]\nt_end = 0.3\n'}, absent='t.csv'),
-    case('input.missing_scenario_file', 2, 'nope.ini: cannot read scenario file', 'reduced --scenario nope.ini --out t.csv', absent='t.csv'),
+    no_output('input.missing_scenario_file', 2, 'nope.ini: cannot read scenario file', 'reduced --scenario nope.ini'),
     case('input.unknown_option', 2, "unknown option '--bogus'", 'reduced --bogus'),
     case('input.unknown_command', 2, "unknown command 'frobnicate'", 'frobnicate'),
-    case('input.bad_preset_option', 2, "--preset.*'best' is not one of", 'reduced --preset best --out t.csv', absent='t.csv'),
+    no_output('input.bad_preset_option', 2, "--preset.*'best' is not one of", 'reduced --preset best'),
     case('input.unwritable_output', 2, 'no/such/dir/t.csv: cannot write output', 'reduced --out no/such/dir/t.csv'),
     case('input.sweep_threads_not_a_count', 2, "--threads '2x': expected an integer from 1 to 1024", 'sweep --vary bobs.mass_ratio=5:10:2 --threads 2x --out s.csv', absent='s.csv'),
     case('input.study_segments_not_a_count', 2, "--segments '150abc': expected an integer from 2 to 100000", 'study experiment --segments 150abc --out-dir r', absent='r'),
-    case('sim.printed_mu_zero_fails', 3, 'failed at t = 0 s: eq. 21 as printed is 0/0 at mu = 0', 'reduced --set rod.mu=0 --out t.csv', absent='t.csv'),
-    case('sim.paper_wound_fails', 3, r'failed at t = 0\.[0-9]+ s: the light bob is fully wound', 'reduced --preset paper --set release.theta0=-1.5707963 --set bobs.M=0.4 --set rod.radius=0.003 --set release.free_length=0.15 --set run.t_end=0.6 --out t.csv', absent='t.csv'),
+    no_output('sim.printed_mu_zero_fails', 3, 'failed at t = 0 s: eq. 21 as printed is 0/0 at mu = 0', 'reduced --set rod.mu=0'),
+    no_output('sim.paper_wound_fails', 3, r'failed at t = 0\.[0-9]+ s: the light bob is fully wound', 'reduced --preset paper --set release.theta0=-1.5707963 --set bobs.M=0.4 --set rod.radius=0.003 --set release.free_length=0.15 --set run.t_end=0.6'),
     case('sim.dp_winds_up_with_cvode', 0, r'cvode_from +0\.399', 'reduced --preset corrected --set bobs.M=0.09296326529 --set rod.mu=0.1631578947 --out t.csv'),
     case('sim.dp_winds_up_with_cvode_ends_wound', 0, 'status +wound: the light bob reached the rod', 'reduced --preset corrected --set bobs.M=0.09296326529 --set rod.mu=0.1631578947 --out t.csv'),
     case('sim.corrected_wound_stops', 0, 'status +wound: the light bob reached the rod', 'reduced --preset corrected --set bobs.M=0.4 --set run.t_end=0.6 --out t.csv'),
@@ -142,7 +148,7 @@ CASES = [
     fit_bad('not_data', 'd.txt:1: not measured data that lp fit reads', 'fit --data d.txt --free rod.mu=0.1:0.5 --out-dir out', files={'d.txt': 'hello\nworld\n'}),
     fit_bad('unwritable_out_dir', 'no/such/file/fit.json: cannot write output|cannot create directory', 'fit --data {fixtures}/fit_trajectory.csv --free rod.mu=0.1:0.5 --out-dir f/out', files={'f': 'x'}),
     case('fit.worked_example', 0, 'data.t0 +0.050', ['sh', '-c', '{lp} fit --data {fixtures}/fit_tracker.txt --free rod.mu=0.1:0.5 --free release.free_length=0.3:0.6 --free data.t0=0:0.2 --out-dir out --quiet && test -s out/fit.json && test -s out/fit.png']),
-    case('input.thick_wrap_needs_drape', 2, r'--set string.thick_wrap \(argument 3\): thick_wrap needs reduced.wrap_geometry = drape', 'reduced --set string.thick_wrap=true --out t.csv', absent='t.csv'),
+    no_output('input.thick_wrap_needs_drape', 2, r'--set string.thick_wrap \(argument 3\): thick_wrap needs reduced.wrap_geometry = drape', 'reduced --set string.thick_wrap=true'),
     case('sensitivity.unknown_key', 2, '--keys rod.colour: unknown key', 'sensitivity --keys rod.colour'),
     case('uncertainty.unknown_key', 2, '--uncertain rod.colour: unknown key', 'uncertainty --uncertain rod.colour=0.1 --out-dir u', absent='u'),
     case('uncertainty.bad_sigma', 2, "--uncertain rod.mu: sigma '-1' is not a number > 0", 'uncertainty --uncertain rod.mu=-1 --out-dir u', absent='u'),
@@ -172,49 +178,34 @@ CASES = [
     bad_ini('multibody.input.bob_density_zero', r's.ini:2: \[bobs\] density: bob density must be > 0', '[bobs]\ndensity = 0\n', "multibody"),
     bad_ini('multibody.input.thick_wrap_needs_planar', r's.ini:5: \[string\] thick_wrap: thick_wrap needs multibody.planar', '[multibody]\nchain = capsules\nplanar = false\n[string]\nthick_wrap = true\n', "multibody"),
 
-    case("multibody.input.set_segments", 2, r"--set multibody.segments \(argument 3\): segments must be >= 2",
-         "multibody --set multibody.segments=0 --out t.csv", absent="t.csv"),
-    case("multibody.input.chain_cannot_wrap", 2, r"\[multibody\] segments: 40 segments of 0.0168 m cannot wrap",
-         "multibody --set multibody.segments=40 --out t.csv", absent="t.csv"),
-    case("multibody.input.set_elastic_clash", 2,
-         r"--set multibody.joint_stiffness \(argument 3\): clashes with string.elastic",
-         "multibody --set multibody.joint_stiffness=300 --set string.elastic=true --out t.csv", absent="t.csv"),
-    case("multibody.input.bend_vertical_free_side", 2, r"\[release\] bend: no bow of 0.01 m fits the free side .*vertical",
-         "multibody --set release.theta0=0 --set release.bend=0.01 --out t.csv", absent="t.csv"),
-    case("multibody.input.thick_wrap_release_beyond_a_turn", 2,
-         r"\[string\] thick_wrap: the release drape wraps 9.42478 rad",
-         "multibody --set release.theta0=6.283185307179586 --set string.thick_wrap=true --out t.csv", absent="t.csv"),
+    no_output("multibody.input.set_segments", 2, r"--set multibody.segments \(argument 3\): segments must be >= 2", "multibody --set multibody.segments=0"),
+    no_output("multibody.input.chain_cannot_wrap", 2, r"\[multibody\] segments: 40 segments of 0.0168 m cannot wrap", "multibody --set multibody.segments=40"),
+    no_output("multibody.input.set_elastic_clash", 2, r"--set multibody.joint_stiffness \(argument 3\): clashes with string.elastic", "multibody --set multibody.joint_stiffness=300 --set string.elastic=true"),
+    no_output("multibody.input.bend_vertical_free_side", 2, r"\[release\] bend: no bow of 0.01 m fits the free side .*vertical", "multibody --set release.theta0=0 --set release.bend=0.01"),
+    no_output("multibody.input.thick_wrap_release_beyond_a_turn", 2, r"\[string\] thick_wrap: the release drape wraps 9.42478 rad", "multibody --set release.theta0=6.283185307179586 --set string.thick_wrap=true"),
     # An elastic chain still blows up where a rigid one does, and the guard
     # says by how much its gaps exceed what the tensions explain.
-    case("multibody.sim.elastic_blowup_exit3", 3,
-         r"failed at t = 0\.[0-9]+ s: the joints' gaps .* differ from the elastic stretch their tensions explain .*blew up",
-         "multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1 --set multibody.auto_substep=false "
-         "--set string.elastic=true --out t.csv", absent="t.csv"),
+    no_output("multibody.sim.elastic_blowup_exit3", 3,
+              r"failed at t = 0\.[0-9]+ s: the joints' gaps .* differ from the elastic stretch their tensions explain .*blew up",
+              "multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1 --set multibody.auto_substep=false "
+              "--set string.elastic=true"),
     # A blown-up chain: exit 3 naming the simulated time, nothing written; dt
     # far above the string's zig-zag stability limit (results/multibody/),
     # with the auto-substepping that would otherwise rescue it off.
-    case("multibody.sim.blowup_exit3", 3, r"multibody model failed at t = 0\.[0-9]+ s: .*blew up",
-         "multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1 --set multibody.auto_substep=false "
-         "--out t.csv", absent="t.csv"),
+    no_output("multibody.sim.blowup_exit3", 3, r"multibody model failed at t = 0\.[0-9]+ s: .*blew up",
+              "multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1 --set multibody.auto_substep=false"),
     # The links preset's bad input: exit 2 naming the file or argument and the key.
-    case("input.links_zero", 2,
-         r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 0\)",
-         "reduced --preset links --set reduced.links=0 --out t.csv", absent="t.csv"),
-    case("input.links_too_many", 2,
-         r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 1000000\)",
-         "reduced --preset links --set reduced.links=1000000 --out t.csv", absent="t.csv"),
-    case("input.links_not_a_count", 2, r"--set reduced.links \(argument 5\): '8.5' is not an integer",
-         "reduced --preset links --set reduced.links=8.5 --out t.csv", absent="t.csv"),
+    no_output("input.links_zero", 2, r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 0\)", "reduced --preset links --set reduced.links=0"),
+    no_output("input.links_too_many", 2, r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 1000000\)", "reduced --preset links --set reduced.links=1000000"),
+    no_output("input.links_not_a_count", 2, r"--set reduced.links \(argument 5\): '8.5' is not an integer", "reduced --preset links --set reduced.links=8.5"),
     bad_ini("input.links_file_line",
             r"s.ini:3: \[reduced\] links: links must be an integer from 1 to 64 \(got -3\)",
             "[reduced]\npreset = links\nlinks = -3\n"),
-    case("input.links_needs_preset", 2,
-         r"--set reduced.links \(argument 5\): reduced.links is the links preset's; set "
-         r"reduced.preset = links \(the preset is corrected\)",
-         "reduced --preset corrected --set reduced.links=4 --out t.csv", absent="t.csv"),
-    case("input.links_no_thick_wrap", 2,
-         r"--set string.thick_wrap \(argument 5\): the links preset has no thick wrap",
-         "reduced --preset links --set string.thick_wrap=true --out t.csv", absent="t.csv"),
+    no_output("input.links_needs_preset", 2,
+              r"--set reduced.links \(argument 5\): reduced.links is the links preset's; set "
+              r"reduced.preset = links \(the preset is corrected\)",
+              "reduced --preset corrected --set reduced.links=4"),
+    no_output("input.links_no_thick_wrap", 2, r"--set string.thick_wrap \(argument 5\): the links preset has no thick wrap", "reduced --preset links --set string.thick_wrap=true"),
     case("input.links_no_sensitivities", 2, "the links preset has none",
          "sensitivity --preset links --keys rod.mu"),
     case("input.links_runs", 0, r"reduced \(links, arkode-dp\)",

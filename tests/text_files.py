@@ -31,6 +31,18 @@ def fit_values(report):
     return [(p["key"], p["value"], p["stderr"]) for p in r["parameters"]], r["chi2"], r["dof"]
 
 
+def same_fit(d, plain, other, free, what, otherwise):
+    """Fits the plain data file and the other one alike; their fits must be
+    equal, every value exactly. Returns the fit's values."""
+    a = lp("fit", "--data", plain, *free, "--json", "a.json", cwd=d)
+    b = lp("fit", "--data", other, *free, "--json", "b.json", cwd=d)
+    same_run(a, b, what)
+    va, vb = fit_values(os.path.join(d, "a.json")), fit_values(os.path.join(d, "b.json"))
+    if va != vb:
+        sys.exit("FAIL %s fits otherwise: %s against %s" % (otherwise, vb, va))
+    return va
+
+
 def scenario(d):
     text = b"[rod]\nmu = 0.3\n[release]\nfree_length = 0.45\n"
     open(os.path.join(d, "plain.ini"), "wb").write(text)
@@ -63,12 +75,8 @@ def tracker(d):
     open(os.path.join(d, "windows.txt"), "wb").write(windows)
     free = ["--free", "rod.mu=0.1:0.5", "--free", "release.free_length=0.3:0.6",
             "--free", "data.t0=0:0.2", "--quiet"]
-    a = lp("fit", "--data", "plain.txt", *free, "--json", "a.json", cwd=d)
-    b = lp("fit", "--data", "windows.txt", *free, "--json", "b.json", cwd=d)
-    same_run(a, b, "tracker")
-    va, vb = fit_values(os.path.join(d, "a.json")), fit_values(os.path.join(d, "b.json"))
-    if va != vb:
-        sys.exit("FAIL the Windows-style Tracker export fits otherwise: %s against %s" % (vb, va))
+    va = same_fit(d, "plain.txt", "windows.txt", free, "tracker",
+                  "the Windows-style Tracker export")
     print("ok   a Windows-style Tracker export (BOM, CRLF, semicolons, decimal commas) fits as "
           "the original: %s" % ", ".join("%s %.6g" % (k, v) for k, v, _ in va[0]))
 
@@ -78,12 +86,7 @@ def drop_table(d):
     open(os.path.join(d, "plain.csv"), "wb").write(src)
     open(os.path.join(d, "bom.csv"), "wb").write(BOM + src)
     free = ["--free", "rod.mu=0.05:0.6", "--quiet"]
-    a = lp("fit", "--data", "plain.csv", *free, "--json", "a.json", cwd=d)
-    b = lp("fit", "--data", "bom.csv", *free, "--json", "b.json", cwd=d)
-    same_run(a, b, "drop table")
-    va, vb = fit_values(os.path.join(d, "a.json")), fit_values(os.path.join(d, "b.json"))
-    if va != vb:
-        sys.exit("FAIL the drop table with a BOM fits otherwise: %s against %s" % (vb, va))
+    va = same_fit(d, "plain.csv", "bom.csv", free, "drop table", "the drop table with a BOM")
     print("ok   a drop table with a BOM fits as without it (%d dof)" % va[2])
 
 
