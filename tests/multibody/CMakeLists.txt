@@ -90,6 +90,9 @@ set_tests_properties(${mb_tests} PROPERTIES LABELS multibody)
 # The free light-side string's shape against the massive preset's straight
 # string (a study driver, not a test; README: the massive string).
 add_executable(mb_free_string mb_free_string.c)
+if(LP_SANITIZE)
+  target_sources(mb_free_string PRIVATE $<TARGET_OBJECTS:lp_lsan_suppressions>)
+endif()
 target_link_libraries(mb_free_string PRIVATE lp_mbcases lp_compare)
 
 # A heavy string in the chain, against the exact ropes the reduced massive

@@ -27,17 +27,6 @@
 #include "mb_internal.h"
 #include "plot.h"
 
-#ifdef LP_WITH_ASAN
-/* The plot: fontconfig's and the cairo driver's caches are not leaks of ours
- * (as app/lp.c says to LeakSanitizer). */
-const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void) {
-  return "leak:libfontconfig.so\nleak:libpango-1.0.so\nleak:libpangoft2-1.0.so\n"
-         "leak:libpangocairo-1.0.so\nleak:libgobject-2.0.so\nleak:libglib-2.0.so\n"
-         "leak:lt__malloc\nleak:libcairo.so\n";
-}
-#endif
-
 #define MAX_SHAPES 12
 #define FALL_SPEED 1e-3 /* as multibody_model.c: falling, then arrested at v = 0 */
 

@@ -42,6 +42,9 @@ set_tests_properties(reduced.links_convergence_in_k PROPERTIES TIMEOUT 600)
 
 # The links' free string against the chain's nodes (scripts/links_shape.sh; not a test).
 add_executable(links_shape links_shape.c)
+if(LP_SANITIZE)
+  target_sources(links_shape PRIVATE $<TARGET_OBJECTS:lp_lsan_suppressions>)
+endif()
 target_link_libraries(links_shape PRIVATE lp_compare lp_reduced lp_core)
 target_include_directories(links_shape PRIVATE ${LP_TESTS_DIR})
 # The links preset's cost against corrected's in one process (not a test).

@@ -20,15 +20,6 @@
 #include "reduced_model.h"
 #include "test_util.h"
 
-#ifdef LP_WITH_ASAN
-const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void) {
-  return "leak:libfontconfig.so\nleak:libpango-1.0.so\nleak:libpangoft2-1.0.so\n"
-         "leak:libpangocairo-1.0.so\nleak:libgobject-2.0.so\nleak:libglib-2.0.so\n"
-         "leak:lt__malloc\nleak:libcairo.so\n";
-}
-#endif
-
 #define MAX_SHAPES 12
 
 typedef struct shapes {
