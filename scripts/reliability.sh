@@ -27,9 +27,9 @@ lp="$root/build/release/app/lp"
   echo "growth) is conserved, or exit 2/3 with a message; never a crash, a hang or a NaN."
   echo
   line=$("$root/build/asan/tests/test_random_reduced" "$random_runs" 777 | grep TALLY)
-  echo "| runs | completed | rejected (exit 2) | failed with a message (exit 3) | light bob wound | heavy bob arrested | slowest run (s, ASan) | worst string-length residual |"
+  echo "| runs | completed | rejected (exit 2) | failed with a message (exit 3) | light bob wound | heavy bob arrested | slowest run (CPU s, ASan) | worst string-length residual |"
   echo "|---|---|---|---|---|---|---|---|"
-  echo "$line" | sed -E 's/TALLY runs=([0-9]+) completed=([0-9]+) bad_input=([0-9]+) failed=([0-9]+) wound=([0-9]+) arrested=([0-9]+) max_wall=([0-9.]+) geometry_residual=(.*)/| \1 | \2 | \3 | \4 | \5 | \6 | \7 | \8 |/'
+  echo "$line" | sed -E 's/TALLY runs=([0-9]+) completed=([0-9]+) bad_input=([0-9]+) failed=([0-9]+) wound=([0-9]+) arrested=([0-9]+) max_cpu=([0-9.]+) geometry_residual=(.*)/| \1 | \2 | \3 | \4 | \5 | \6 | \7 | \8 |/'
   echo
   if [ -x "$root/build/asan/tests/test_random_multibody" ]; then
     line=$("$root/build/asan/tests/test_random_multibody" 200 99 | grep TALLY || true)

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What the randomized runs (test_random_reduced.c, test_random_multibody.c)
  * share: a generator that draws the same runs from a seed on every machine,
- * a wall clock, and one run: its scenario built from its "section.key=value"
+ * a CPU clock, and one run: its scenario built from its "section.key=value"
  * strings as the command line's --set builds it, rejected as bad input or
  * run through the model, timed for the run's bound. */
 #ifndef LP_TEST_RANDOM_H
@@ -29,9 +29,11 @@ static inline double between(double a, double b) { return a + (b - a) * uniform(
 static inline double decades(double lo, double hi) { return pow(10, between(lo, hi)); }
 static inline int chance(double p) { return uniform() < p; }
 
+/* The calling thread's CPU time (s): a hang's bound that other processes'
+ * load on the machine does not stretch, as it stretches wall time. */
 static inline double now(void) {
   struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -40,14 +42,14 @@ static inline double now(void) {
 typedef int (*random_model)(void *ctx, const lp_scenario *sc, lp_traj *tr, lp_run_summary *sum,
                             lp_error *err);
 
-/* One randomized run: its scenario, outputs, exit code and wall time. */
+/* One randomized run: its scenario, outputs, exit code and CPU time. */
 typedef struct random_run {
   lp_scenario sc;
   lp_traj tr;
   lp_run_summary sum;
   lp_error err;
   int rc;
-  double wall; /* s, the model's run */
+  double cpu; /* s, the model's run on this thread */
 } random_run;
 
 /* Builds run k's scenario from the experiment's base and its n strings in
@@ -74,7 +76,7 @@ static inline int random_run_one(random_run *r, char s[][RANDOM_SET_LEN], int n,
   }
   double t0 = now();
   r->rc = model(ctx, &r->sc, &r->tr, &r->sum, &r->err);
-  r->wall = now() - t0;
+  r->cpu = now() - t0;
   return 1;
 }
 

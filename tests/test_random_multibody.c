@@ -20,7 +20,7 @@ int main(int argc, char **argv) {
   int runs = argc > 1 ? atoi(argv[1]) : 50;
   rng_state = argc > 2 ? strtoull(argv[2], NULL, 10) : 4711ULL;
   int n_ok = 0, n_bad = 0, n_failed = 0;
-  double worst_wall = 0, worst_stretch = 0, worst_depth = 0;
+  double worst_cpu = 0, worst_stretch = 0, worst_depth = 0;
   for (int k = 0; k < runs; k++) {
     char s[14][RANDOM_SET_LEN];
     int n = 0;
@@ -45,8 +45,8 @@ int main(int argc, char **argv) {
       n_bad++;
       continue;
     }
-    worst_wall = fmax(worst_wall, run.wall);
-    EXPECT(run.wall < 120, "run %d took %.1f s", k, run.wall);
+    worst_cpu = fmax(worst_cpu, run.cpu);
+    EXPECT(run.cpu < 120, "run %d took %.1f s of CPU time", k, run.cpu);
     if (run.rc == 0) {
       n_ok++;
       double stretch = lp_summary_get(&run.sum, "max_stretch", NAN),
@@ -69,8 +69,8 @@ int main(int argc, char **argv) {
     }
     lp_traj_free(&run.tr);
   }
-  printf("TALLY runs=%d completed=%d rejected=%d failed=%d max_wall=%.2f "
+  printf("TALLY runs=%d completed=%d rejected=%d failed=%d max_cpu=%.2f "
          "max_stretch_fraction=%.2e max_penetration_fraction=%.2f\n",
-         runs, n_ok, n_bad, n_failed, worst_wall, worst_stretch, worst_depth);
+         runs, n_ok, n_bad, n_failed, worst_cpu, worst_stretch, worst_depth);
   return test_finish("test_random_multibody");
 }

@@ -3,7 +3,7 @@
  * radius 1e-5..1e-2 m (and zero), theta0 over and past the full circle, t_end
  * up to 5 s, every preset and method. Each run must end with code 0 and finite
  * output that keeps the model's string geometry, or code 2/3 with a message:
- * never a crash, a hang (each run's wall time is bounded), or a NaN.
+ * never a crash, a hang (each run's CPU time is bounded), or a NaN.
  *   test_random_reduced [runs] [seed]   prints a tally the reliability report reads */
 #include <string.h>
 
@@ -46,7 +46,7 @@ int main(int argc, char **argv) {
   if (lp_reduced_workspace_init(&ws, &err))
     return 1;
   int n_ok = 0, n_bad_input = 0, n_failed = 0, n_wound = 0, n_arrested = 0;
-  double worst_wall = 0, worst_geometry = 0;
+  double worst_cpu = 0, worst_geometry = 0;
   for (int k = 0; k < runs; k++) {
     char s[16][RANDOM_SET_LEN];
     int n = 0;
@@ -77,8 +77,8 @@ int main(int argc, char **argv) {
       n_bad_input++;
       continue;
     }
-    worst_wall = fmax(worst_wall, run.wall);
-    EXPECT(run.wall < 5.0, "run %d took %.2f s of wall time (%s %s)", k, run.wall, s[12], s[13]);
+    worst_cpu = fmax(worst_cpu, run.cpu);
+    EXPECT(run.cpu < 5.0, "run %d took %.2f s of CPU time (%s %s)", k, run.cpu, s[12], s[13]);
     if (run.rc == 0) {
       n_ok++;
       n_wound += run.sum.wound;
@@ -98,8 +98,8 @@ int main(int argc, char **argv) {
   }
   EXPECT(worst_geometry < 1e-10, "string geometry residual %.3g", worst_geometry);
   printf("TALLY runs=%d completed=%d bad_input=%d failed=%d wound=%d arrested=%d "
-         "max_wall=%.3f geometry_residual=%.2e\n",
-         runs, n_ok, n_bad_input, n_failed, n_wound, n_arrested, worst_wall, worst_geometry);
+         "max_cpu=%.3f geometry_residual=%.2e\n",
+         runs, n_ok, n_bad_input, n_failed, n_wound, n_arrested, worst_cpu, worst_geometry);
   lp_reduced_workspace_free(&ws);
   return test_finish("test_random_reduced");
 }
