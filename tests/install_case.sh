@@ -4,7 +4,7 @@
 # package, the data, the man page and the completion), the installed lp
 # moved to another prefix and run from another folder with the source and
 # build trees out of its reach (lp paper, validate, keys, a fit of the
-# installed reference table), the README's C example built with pkg-config
+# installed reference table), the C example (docs/library.md) built with pkg-config
 # and with find_package, its numbers against the installed lp, and the
 # pytest suite on the installed package (LP_PYTEST_QUICK=1: without the long
 # runs).
@@ -76,8 +76,8 @@ print("ok   the moved lp (from another folder): keys, paper, validate, fit of th
 PY
 ) || exit 1
 
-# The README shows examples/lp_example.c as it is.
-"$python" - "$src/README.md" "$src/examples/lp_example.c" <<'PY' || fail "README's C example differs from examples/lp_example.c"
+# The manual shows examples/lp_example.c as it is.
+"$python" - "$src/docs/library.md" "$src/examples/lp_example.c" <<'PY' || fail "docs/library.md's C example differs from examples/lp_example.c"
 import sys
 readme, example = open(sys.argv[1]).read(), open(sys.argv[2]).read()
 sys.exit(0 if "```c\n" + example + "```" in readme else 1)
