@@ -173,15 +173,10 @@ static int covariance(const double *Jw, size_t n, int np, double C[][LP_FIT_MAX_
   return rank;
 }
 
-int lp_fit_run(lp_fit_model *fm, const double *theta0, const lp_fit_options *opt,
-               lp_fit_result *res, lp_error *err) {
-  double wall0 = now_seconds();
-  memset(res, 0, sizeof *res);
-  const lp_dataset *ds = fm->data;
+/* Every value has its sigma, or none has (the residuals' rms then stands for
+ * them all): a mix would weigh the unstated ones arbitrarily. */
+static int check_fit_posed(const lp_dataset *ds, int np, int *sigma_estimated, lp_error *err) {
   const size_t n = ds->n;
-  const int np = fm->np;
-  res->np = np;
-  res->n = n;
   if (n <= (size_t)np)
     return lp_fail(err, LP_BAD_INPUT,
                    "the data hold %zu values for %d free parameters: a fit "
@@ -199,7 +194,183 @@ int lp_fit_run(lp_fit_model *fm, const double *theta0, const lp_fit_options *opt
                    "sigma (a <column>_sigma or sigma column, or --sigma), or none",
                    ds->files[ds->d[k].file], ds->d[k].line);
   }
-  res->sigma_estimated = given == 0;
+  *sigma_estimated = given == 0;
+  return LP_OK;
+}
+
+/* Start s: the given values first, then a Halton set over the box, so that
+ * the starts spread evenly whatever their number. */
+static void place_start(const lp_fit_model *fm, const double *theta0, int s, lp_fit_start *st,
+                        gsl_vector *u) {
+  static const int primes[LP_FIT_MAX_PARAMS] = {2,  3,  5,  7,  11, 13, 17, 19,
+                                                23, 29, 31, 37, 41, 43, 47, 53};
+  for (int j = 0; j < fm->np; j++) {
+    const lp_fit_param *p = &fm->par[j];
+    double span = p->hi - p->lo;
+    /* inside the box: at a bound the transformation's slope is zero */
+    double x = s == 0 ? fmin(fmax(theta0[j], p->lo + 0.02 * span), p->hi - 0.02 * span)
+                      : p->lo + span * (0.05 + 0.9 * halton(s, primes[j]));
+    st->theta0[j] = x;
+    gsl_vector_set(u, (size_t)j, to_u(p, x));
+  }
+}
+
+/* GSL's trust-region iterations, one accepted step each, until its step or
+ * gradient test passes or chi2 stops falling. */
+static void iterate_start(fit_ctx *c, gsl_multifit_nlinear_fdf *fdf,
+                          gsl_multifit_nlinear_workspace *w, gsl_vector *u,
+                          const lp_fit_options *opt, int sigma_estimated, lp_fit_start *st) {
+  const size_t n = c->fm->data->n;
+  const int np = c->fm->np;
+  c->iterating = 0;
+  st->status = gsl_multifit_nlinear_init(u, fdf, w);
+  c->iterating = 1;
+  double chi2_prev = INFINITY;
+  for (int it = 0; st->status == GSL_SUCCESS && it < opt->max_iter; it++) {
+    int status = gsl_multifit_nlinear_iterate(w);
+    if (status != GSL_SUCCESS) {
+      st->status = status;
+      break;
+    }
+    double chi2;
+    gsl_vector *fr = gsl_multifit_nlinear_residual(w);
+    gsl_blas_ddot(fr, fr, &chi2);
+    progress((size_t)it + 1, c, w);
+    int info = 0;
+    if (gsl_multifit_nlinear_test(opt->xtol, opt->gtol, 0.0, &info, w) == GSL_SUCCESS)
+      break;
+    double scale = sigma_estimated ? chi2 / (double)(n - (size_t)np) : 1.0;
+    if (chi2_prev - chi2 < opt->chi2_tol * scale)
+      break;
+    chi2_prev = chi2;
+    if (it + 1 == opt->max_iter)
+      st->status = GSL_EMAXITER;
+  }
+}
+
+/* Where a start ended and its chi2; 0 where it ended in a failure, which
+ * leaves it out of the choice of the answer. */
+static int settle_start(const fit_ctx *c, gsl_multifit_nlinear_workspace *w, lp_fit_start *st) {
+  st->iterations = (int)gsl_multifit_nlinear_niter(w);
+  st->converged = st->status == GSL_SUCCESS;
+  if (st->status == GSL_EBADFUNC ||
+      (st->status != GSL_SUCCESS && st->status != GSL_EMAXITER && st->status != GSL_ENOPROG)) {
+    st->chi2 = NAN;
+    return 0;
+  }
+  theta_of(c, gsl_multifit_nlinear_position(w), st->theta);
+  gsl_vector *f = gsl_multifit_nlinear_residual(w);
+  gsl_blas_ddot(f, f, &st->chi2);
+  /* no progress possible at a minimum counts as converged there */
+  if (st->status == GSL_ENOPROG)
+    st->converged = 1;
+  return 1;
+}
+
+/* A converged start beats one that is not; among equals the lower chi2. */
+static int better_start(const lp_fit_start *st, const lp_fit_start *best) {
+  return !best || (st->converged && !best->converged) ||
+         (st->converged == best->converged && st->chi2 < best->chi2);
+}
+
+/* Runs every start; the best one's index, -1 where none ended usably. */
+static int run_starts(fit_ctx *c, const double *theta0, const lp_fit_options *opt,
+                      lp_fit_result *res) {
+  const size_t n = c->fm->data->n;
+  const int np = c->fm->np;
+  gsl_multifit_nlinear_fdf fdf = {residuals, jacobian, NULL, n, (size_t)np, c, 0, 0, 0};
+  gsl_multifit_nlinear_parameters fpar = gsl_multifit_nlinear_default_parameters();
+  fpar.trs = gsl_multifit_nlinear_trs_lm;
+  gsl_multifit_nlinear_workspace *w =
+      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fpar, n, (size_t)np);
+  gsl_vector *u = gsl_vector_alloc((size_t)np);
+  int nstarts = opt->starts < 1                   ? 1
+                : opt->starts > LP_FIT_MAX_STARTS ? LP_FIT_MAX_STARTS
+                                                  : opt->starts;
+  int best = -1;
+  for (int s = 0; s < nstarts; s++) {
+    lp_fit_start *st = &res->starts[s];
+    place_start(c->fm, theta0, s, st, u);
+    c->start = s;
+    iterate_start(c, &fdf, w, u, opt, res->sigma_estimated, st);
+    res->nstarts = s + 1;
+    progress(0, c, NULL);
+    if (!settle_start(c, w, st))
+      continue;
+    if (better_start(st, best < 0 ? NULL : &res->starts[best]))
+      best = s;
+  }
+  gsl_vector_free(u);
+  gsl_multifit_nlinear_free(w);
+  return best;
+}
+
+/* The standard errors and correlations from the weighted Jacobian; without
+ * stated sigmas the residuals' rms scales them. */
+static void parameter_errors(const lp_fit_model *fm, const double *Jw, double ssr,
+                             lp_fit_result *res) {
+  const int np = fm->np;
+  double C[LP_FIT_MAX_PARAMS][LP_FIT_MAX_PARAMS];
+  int undetermined[LP_FIT_MAX_PARAMS];
+  res->rank = covariance(Jw, fm->data->n, np, C, undetermined);
+  double scale2 = res->sigma_estimated ? ssr / res->dof : 1.0;
+  for (int a = 0; a < np; a++) {
+    res->error[a] = undetermined[a] ? INFINITY : sqrt(C[a][a] * scale2);
+    const lp_fit_param *p = &fm->par[a];
+    res->at_bound[a] = fmin(res->value[a] - p->lo, p->hi - res->value[a]) <= 1e-6 * (p->hi - p->lo);
+    for (int b2 = 0; b2 < np; b2++)
+      res->corr[a][b2] =
+          undetermined[a] || undetermined[b2] ? NAN : C[a][b2] / sqrt(C[a][a] * C[b2][b2]);
+  }
+}
+
+/* The best start's answer. One more model run there: GSL's Jacobian is in
+ * the bounded transformation's variables, the errors want the parameters'. */
+static int report_answer(fit_ctx *c, const lp_fit_start *b, lp_fit_result *res, lp_error *err) {
+  lp_fit_model *fm = c->fm;
+  const lp_dataset *ds = fm->data;
+  const size_t n = ds->n;
+  const int np = fm->np;
+  memcpy(res->value, b->theta, sizeof res->value);
+  res->converged = b->converged;
+  res->iterations = b->iterations;
+  snprintf(res->stop_reason, sizeof res->stop_reason, "%s",
+           b->status == GSL_SUCCESS    ? "converged (GSL's step or gradient test)"
+           : b->status == GSL_ENOPROG  ? "converged (no further decrease possible)"
+           : b->status == GSL_EMAXITER ? "not converged: iteration limit"
+                                       : gsl_strerror(b->status));
+  lp_error e;
+  lp_error_clear(&e);
+  if (lp_fit_model_eval(fm, res->value, c->values, c->J, &e) != LP_OK)
+    return lp_fail(err, e.code, "%s", e.msg);
+  double ssr = 0;
+  for (size_t k = 0; k < n; k++) {
+    res->model[k] = c->values[k];
+    res->residual[k] = (c->values[k] - ds->d[k].value) / c->sigma[k];
+    ssr += res->residual[k] * res->residual[k];
+    for (int j = 0; j < np; j++)
+      c->J[k * (size_t)np + (size_t)j] /= c->sigma[k];
+  }
+  res->chi2 = ssr;
+  res->dof = (int)n - np;
+  res->sigma_scale = sqrt(ssr / res->dof);
+  res->p_value = res->sigma_estimated ? NAN : gsl_cdf_chisq_Q(ssr, res->dof);
+  parameter_errors(fm, c->J, ssr, res);
+  return LP_OK;
+}
+
+int lp_fit_run(lp_fit_model *fm, const double *theta0, const lp_fit_options *opt,
+               lp_fit_result *res, lp_error *err) {
+  double wall0 = now_seconds();
+  memset(res, 0, sizeof *res);
+  const lp_dataset *ds = fm->data;
+  const size_t n = ds->n;
+  const int np = fm->np;
+  res->np = np;
+  res->n = n;
+  int rc = check_fit_posed(ds, np, &res->sigma_estimated, err);
+  if (rc != LP_OK)
+    return rc;
   double *sigma = malloc(n * sizeof *sigma);
   res->model = calloc(n, sizeof *res->model);
   res->residual = calloc(n, sizeof *res->residual);
@@ -224,124 +395,12 @@ int lp_fit_run(lp_fit_model *fm, const double *theta0, const lp_fit_options *opt
     sigma[k] = res->sigma_estimated ? 1.0 : ds->d[k].sigma;
 
   gsl_set_error_handler_off();
-  gsl_multifit_nlinear_fdf fdf = {residuals, jacobian, NULL, n, (size_t)np, &c, 0, 0, 0};
-  gsl_multifit_nlinear_parameters fpar = gsl_multifit_nlinear_default_parameters();
-  fpar.trs = gsl_multifit_nlinear_trs_lm;
-  gsl_multifit_nlinear_workspace *w =
-      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fpar, n, (size_t)np);
-  gsl_vector *u = gsl_vector_alloc((size_t)np);
-  int nstarts = opt->starts < 1                   ? 1
-                : opt->starts > LP_FIT_MAX_STARTS ? LP_FIT_MAX_STARTS
-                                                  : opt->starts;
-  static const int primes[LP_FIT_MAX_PARAMS] = {2,  3,  5,  7,  11, 13, 17, 19,
-                                                23, 29, 31, 37, 41, 43, 47, 53};
-  int best = -1;
-  for (int s = 0; s < nstarts; s++) {
-    lp_fit_start *st = &res->starts[s];
-    for (int j = 0; j < np; j++) {
-      const lp_fit_param *p = &fm->par[j];
-      double span = p->hi - p->lo;
-      /* inside the box: at a bound the transformation's slope is zero */
-      double x = s == 0 ? fmin(fmax(theta0[j], p->lo + 0.02 * span), p->hi - 0.02 * span)
-                        : p->lo + span * (0.05 + 0.9 * halton(s, primes[j]));
-      st->theta0[j] = x;
-      gsl_vector_set(u, (size_t)j, to_u(p, x));
-    }
-    c.start = s;
-    /* GSL's trust-region iterations, one accepted step each, until its
-     * step or gradient test passes or chi2 stops falling. */
-    c.iterating = 0;
-    st->status = gsl_multifit_nlinear_init(u, &fdf, w);
-    c.iterating = 1;
-    double chi2_prev = INFINITY;
-    for (int it = 0; st->status == GSL_SUCCESS && it < opt->max_iter; it++) {
-      int status = gsl_multifit_nlinear_iterate(w);
-      if (status != GSL_SUCCESS) {
-        st->status = status;
-        break;
-      }
-      double chi2;
-      gsl_vector *fr = gsl_multifit_nlinear_residual(w);
-      gsl_blas_ddot(fr, fr, &chi2);
-      progress((size_t)it + 1, &c, w);
-      int info = 0;
-      if (gsl_multifit_nlinear_test(opt->xtol, opt->gtol, 0.0, &info, w) == GSL_SUCCESS)
-        break;
-      double scale = res->sigma_estimated ? chi2 / (double)(n - (size_t)np) : 1.0;
-      if (chi2_prev - chi2 < opt->chi2_tol * scale)
-        break;
-      chi2_prev = chi2;
-      if (it + 1 == opt->max_iter)
-        st->status = GSL_EMAXITER;
-    }
-    res->nstarts = s + 1;
-    progress(0, &c, NULL);
-    st->iterations = (int)gsl_multifit_nlinear_niter(w);
-    st->converged = st->status == GSL_SUCCESS;
-    if (st->status == GSL_EBADFUNC ||
-        (st->status != GSL_SUCCESS && st->status != GSL_EMAXITER && st->status != GSL_ENOPROG)) {
-      st->chi2 = NAN;
-      continue;
-    }
-    theta_of(&c, gsl_multifit_nlinear_position(w), st->theta);
-    gsl_vector *f = gsl_multifit_nlinear_residual(w);
-    gsl_blas_ddot(f, f, &st->chi2);
-    /* no progress possible at a minimum counts as converged there */
-    if (st->status == GSL_ENOPROG)
-      st->converged = 1;
-    if (best < 0 || (st->converged && !res->starts[best].converged) ||
-        (st->converged == res->starts[best].converged && st->chi2 < res->starts[best].chi2))
-      best = s;
-  }
-  gsl_vector_free(u);
-  gsl_multifit_nlinear_free(w);
-  int rc = LP_OK;
-  if (best < 0) {
+  int best = run_starts(&c, theta0, opt, res);
+  if (best < 0)
     rc = c.err.code ? lp_fail(err, c.err.code, "%s", c.err.msg)
                     : lp_fail(err, LP_SIM_FAILED, "the fit failed from every start");
-  } else {
-    const lp_fit_start *b = &res->starts[best];
-    memcpy(res->value, b->theta, sizeof res->value);
-    res->converged = b->converged;
-    res->iterations = b->iterations;
-    snprintf(res->stop_reason, sizeof res->stop_reason, "%s",
-             b->status == GSL_SUCCESS    ? "converged (GSL's step or gradient test)"
-             : b->status == GSL_ENOPROG  ? "converged (no further decrease possible)"
-             : b->status == GSL_EMAXITER ? "not converged: iteration limit"
-                                         : gsl_strerror(b->status));
-    /* The answer's Jacobian in the parameters' own units, and its residuals. */
-    lp_error e;
-    lp_error_clear(&e);
-    if (lp_fit_model_eval(fm, res->value, c.values, c.J, &e) != LP_OK) {
-      rc = lp_fail(err, e.code, "%s", e.msg);
-    } else {
-      double ssr = 0;
-      for (size_t k = 0; k < n; k++) {
-        res->model[k] = c.values[k];
-        res->residual[k] = (c.values[k] - ds->d[k].value) / sigma[k];
-        ssr += res->residual[k] * res->residual[k];
-        for (int j = 0; j < np; j++)
-          c.J[k * (size_t)np + (size_t)j] /= sigma[k];
-      }
-      res->chi2 = ssr;
-      res->dof = (int)n - np;
-      res->sigma_scale = sqrt(ssr / res->dof);
-      res->p_value = res->sigma_estimated ? NAN : gsl_cdf_chisq_Q(ssr, res->dof);
-      double C[LP_FIT_MAX_PARAMS][LP_FIT_MAX_PARAMS];
-      int undetermined[LP_FIT_MAX_PARAMS];
-      res->rank = covariance(c.J, n, np, C, undetermined);
-      double scale2 = res->sigma_estimated ? ssr / res->dof : 1.0;
-      for (int a = 0; a < np; a++) {
-        res->error[a] = undetermined[a] ? INFINITY : sqrt(C[a][a] * scale2);
-        const lp_fit_param *p = &fm->par[a];
-        res->at_bound[a] =
-            fmin(res->value[a] - p->lo, p->hi - res->value[a]) <= 1e-6 * (p->hi - p->lo);
-        for (int b2 = 0; b2 < np; b2++)
-          res->corr[a][b2] =
-              undetermined[a] || undetermined[b2] ? NAN : C[a][b2] / sqrt(C[a][a] * C[b2][b2]);
-      }
-    }
-  }
+  else
+    rc = report_answer(&c, &res->starts[best], res, err);
   free(sigma);
   free(c.values);
   free(c.J);
