@@ -168,6 +168,191 @@ int lp_multibody_run(const lp_scenario *sc, lp_traj *traj, lp_run_summary *sum, 
   return lp_multibody_run_nodes(sc, traj, NULL, sum, err);
 }
 
+/* What the stepping leaves for the summary, and the rows' writers. */
+typedef struct chain_run {
+  const lp_scenario *sc;
+  mb_sim *s;
+  lp_traj *traj, *nodes;
+  tracker tk;
+  mb_obs o;
+  double t, e0, theta;
+  long steps, ode_steps;
+  int max_substeps;
+} chain_run;
+
+/* The release state's contacts (for the observables at t = 0), and its rows. */
+static int record_release(chain_run *r, lp_error *err) {
+  int rc;
+  if ((rc = mb_collide(r->s, err)) != LP_OK)
+    return rc;
+  mb_observe(r->s, r->theta, &r->o);
+  r->theta = r->o.theta;
+  r->e0 = r->o.energy;
+  track(&r->tk, 0, &r->o);
+  if (r->traj && (rc = record(r->traj, r->s, 0, &r->o, err)) != LP_OK)
+    return rc;
+  if (r->nodes && ((rc = nodes_init(r->nodes, r->s->n, err)) != LP_OK ||
+                   (rc = record_nodes(r->nodes, r->s, 0, err)) != LP_OK))
+    return rc;
+  return LP_OK;
+}
+
+/* Step i, split into substeps where the chain's tension would make dt unstable. */
+static int take_step(chain_run *r, long i, lp_error *err) {
+  const lp_multibody_config *c = &r->sc->multibody;
+  mb_sim *s = r->s;
+  /* The tension of the last step (with a quarter's margin for its rise)
+   * decides whether this step must be split to stay stable. */
+  int k = c->auto_substep
+              ? lp_mb_substeps(c->dt, s->geo.seg_mass, s->geo.seg_len, 1.25 * mb_peak_tension(s))
+              : 1;
+  r->max_substeps = k > r->max_substeps ? k : r->max_substeps;
+  for (int j = 0; j < k; j++) {
+    double tj = (double)(i - 1) * c->dt + j * (c->dt / k);
+    int rc;
+    if ((rc = mb_step(s, tj, c->dt / k, err)) != LP_OK)
+      return rc;
+    r->ode_steps++;
+  }
+  return LP_OK;
+}
+
+/* 1 at the step where the falling heavy bob's velocity returns to zero; the
+ * arrest is placed within the step by linear interpolation of vy. */
+static int detect_arrest(chain_run *r, double vy, double y, double prev_vy, double prev_y) {
+  lp_run_summary *sum = r->tk.sum;
+  const double dt = r->sc->multibody.dt;
+  if (vy < -FALL_SPEED)
+    r->tk.falling = 1;
+  if (!(r->tk.falling && !sum->arrested && vy >= 0 && prev_vy < 0))
+    return 0;
+  double f = -prev_vy / (vy - prev_vy);
+  sum->arrested = 1;
+  sum->arrest_time = r->t - dt + f * dt;
+  sum->arrest_drop = -(prev_y + f * (y - prev_y));
+  return 1;
+}
+
+/* An output row: the observables, the summary's extremes, both files; the
+ * impulse sums restart so that the next row's mean tension is its own. */
+static int write_output_row(chain_run *r, long *k_out, lp_error *err) {
+  const lp_scenario *sc = r->sc;
+  mb_sim *s = r->s;
+  int rc;
+  mb_observe(s, r->theta, &r->o);
+  r->theta = r->o.theta;
+  track(&r->tk, r->t, &r->o);
+  if (s->cfg.joint_stiffness > 0)
+    r->tk.max_unexplained = fmax(r->tk.max_unexplained, mb_unexplained_stretch(s));
+  if (r->traj && (rc = record(r->traj, s, r->t, &r->o, err)) != LP_OK)
+    return rc;
+  if (r->nodes && (rc = record_nodes(r->nodes, s, r->t, err)) != LP_OK)
+    return rc;
+  memset(&s->impulse, 0, sizeof s->impulse);
+  while ((double)*k_out * sc->output_dt <= r->t + 1e-9 * sc->multibody.dt)
+    (*k_out)++;
+  return LP_OK;
+}
+
+/* The light bob within a segment of the rod: the string is wound up and the
+ * chain has no free side left to resolve, so the run ends there. */
+static int check_wound(chain_run *r) {
+  lp_run_summary *sum = r->tk.sum;
+  if (!(r->o.contacts > 0 && r->o.free_length < r->s->geo.seg_len))
+    return 0;
+  sum->wound = 1;
+  sum->wound_time = r->t;
+  snprintf(sum->status, sizeof sum->status, "wound");
+  snprintf(sum->status_detail, sizeof sum->status_detail,
+           "the light bob reached the rod (free length %.3g m) at t = %.6f s", r->o.free_length,
+           r->t);
+  return 1;
+}
+
+/* From the release to t_end, the arrest (sc->stop_at_arrest) or the wound. */
+static int run_chain(chain_run *r, lp_error *err) {
+  const lp_scenario *sc = r->sc;
+  const lp_multibody_config *c = &sc->multibody;
+  mb_sim *s = r->s;
+  int rc;
+  if ((rc = record_release(r, err)) != LP_OK)
+    return rc;
+  const long nsteps = (long)ceil(sc->t_end / c->dt - 1e-9);
+  long k_out = 1;
+  double prev_vy = r->o.heavy_vy, prev_y = r->o.heavy_y;
+  for (long i = 1; i <= nsteps; i++) {
+    if ((rc = take_step(r, i, err)) != LP_OK)
+      return rc;
+    r->steps = i;
+    r->t = (double)i * c->dt;
+    const dReal *hv = dBodyGetLinearVel(s->heavy);
+    const dReal *hp = dBodyGetPosition(s->heavy);
+    double vy = hv[1], y = hp[1] - s->heavy_y0;
+    if (!c->heavy_fixed && detect_arrest(r, vy, y, prev_vy, prev_y) && sc->stop_at_arrest) {
+      if (!r->traj)
+        return LP_OK;
+      mb_observe(s, r->theta, &r->o);
+      return record(r->traj, s, r->t, &r->o, err);
+    }
+    prev_vy = vy;
+    prev_y = y;
+    int out_now = r->t >= (double)k_out * sc->output_dt - 1e-9 * c->dt || i == nsteps;
+    if (out_now) {
+      if ((rc = write_output_row(r, &k_out, err)) != LP_OK)
+        return rc;
+      if (check_wound(r))
+        break;
+    }
+  }
+  return LP_OK;
+}
+
+/* The end state: arrested only if the bob still rests where it stopped, and
+ * the energy balance from the release. */
+static void summarise_end_state(const chain_run *r, int rc) {
+  const mb_sim *s = r->s;
+  const lp_multibody_config *c = &r->sc->multibody;
+  lp_run_summary *sum = r->tk.sum;
+  const dReal *hp = dBodyGetPosition(s->heavy);
+  const dReal *hv = dBodyGetLinearVel(s->heavy);
+  sum->final_drop = -(hp[1] - s->heavy_y0);
+  if (rc == LP_OK && !sum->wound && sum->arrested && !c->heavy_fixed &&
+      fabs(hv[1]) < 10 * FALL_SPEED && fabs(sum->final_drop - sum->arrest_drop) < 1e-3) {
+    snprintf(sum->status, sizeof sum->status, "arrested");
+    snprintf(sum->status_detail, sizeof sum->status_detail,
+             "heavy bob at rest from t = %.6f s to t_end", sum->arrest_time);
+  }
+  double e1 = mb_total_energy(s);
+  lp_summary_add(sum, "energy_start", r->e0, "J");
+  lp_summary_add(sum, "energy_change", e1 - r->e0, "J");
+  lp_summary_add(sum, "friction_work", s->friction_work, "J");
+  if (s->drag)
+    lp_summary_add(sum, "drag_work", s->drag_work, "J");
+  lp_summary_add(sum, "energy_unaccounted", e1 - r->e0 - s->friction_work - s->drag_work, "J");
+}
+
+/* The chain's own health over the run: stretch, penetration, rod contacts,
+ * drift after the arrest, ODE's messages. */
+static void summarise_chain(const chain_run *r, long messages0) {
+  const lp_scenario *sc = r->sc;
+  const tracker *tk = &r->tk;
+  lp_run_summary *sum = tk->sum;
+  if (!isfinite(sum->max_wrap))
+    sum->max_wrap = lp_release_wrap(sc);
+  if (!isfinite(sum->min_free_length))
+    sum->min_free_length = sc->free_length;
+  lp_summary_add(sum, "max_stretch", tk->max_stretch, "m");
+  if (sc->multibody.joint_stiffness > 0 || sc->string_elastic)
+    lp_summary_add(sum, "max_unexplained_stretch", tk->max_unexplained, "m");
+  lp_summary_add(sum, "max_penetration", tk->max_depth, "m");
+  lp_summary_add(sum, "max_rod_contacts", tk->max_contacts, "");
+  lp_summary_add(sum, "mean_rod_contacts", tk->samples ? tk->contacts_sum / (double)tk->samples : 0,
+                 "");
+  if (sum->arrested)
+    lp_summary_add(sum, "drift_after_arrest", sum->final_drop - sum->arrest_drop, "m");
+  lp_summary_add(sum, "ode_messages", (double)(ode_messages - messages0), "");
+}
+
 int lp_multibody_run_nodes(const lp_scenario *sc, lp_traj *traj, lp_traj *nodes,
                            lp_run_summary *sum, lp_error *err) {
   double wall0 = now_seconds();
@@ -190,133 +375,25 @@ int lp_multibody_run_nodes(const lp_scenario *sc, lp_traj *traj, lp_traj *nodes,
     dRandSetSeed(1); /* QuickStep's row reordering (ODE-global): reproducible runs */
 
   mb_sim s;
+  chain_run r = {.sc = sc,
+                 .s = &s,
+                 .traj = traj,
+                 .nodes = nodes,
+                 .tk = {sum, 0, 0, 0, 0, 0, 0, 0},
+                 .theta = sc->theta0,
+                 .max_substeps = 1};
+  memset(&r.o, 0, sizeof r.o);
   int rc = mb_sim_create(&s, sc, err);
-  tracker tk = {sum, 0, 0, 0, 0, 0, 0, 0};
-  double t = 0, e0 = 0, theta = sc->theta0;
-  long steps = 0, ode_steps = 0;
-  int max_substeps = 1;
-  mb_obs o;
-  memset(&o, 0, sizeof o);
-  if (rc != LP_OK)
-    goto done;
+  if (rc == LP_OK)
+    rc = run_chain(&r, err);
 
-  /* The release state's contacts (for the observables at t = 0). */
-  if ((rc = mb_collide(&s, err)) != LP_OK)
-    goto done;
-  mb_observe(&s, theta, &o);
-  theta = o.theta;
-  e0 = o.energy;
-  track(&tk, 0, &o);
-  if (traj && (rc = record(traj, &s, 0, &o, err)) != LP_OK)
-    goto done;
-  if (nodes && ((rc = nodes_init(nodes, s.n, err)) != LP_OK ||
-                (rc = record_nodes(nodes, &s, 0, err)) != LP_OK))
-    goto done;
-
-  const long nsteps = (long)ceil(sc->t_end / c->dt - 1e-9);
-  long k_out = 1;
-  double prev_vy = o.heavy_vy, prev_y = o.heavy_y;
-  for (long i = 1; i <= nsteps; i++) {
-    /* The tension of the last step (with a quarter's margin for its rise)
-     * decides whether this step must be split to stay stable. */
-    int k = c->auto_substep
-                ? lp_mb_substeps(c->dt, s.geo.seg_mass, s.geo.seg_len, 1.25 * mb_peak_tension(&s))
-                : 1;
-    max_substeps = k > max_substeps ? k : max_substeps;
-    for (int j = 0; j < k; j++) {
-      double tj = (double)(i - 1) * c->dt + j * (c->dt / k);
-      if ((rc = mb_step(&s, tj, c->dt / k, err)) != LP_OK)
-        goto done;
-      ode_steps++;
-    }
-    steps = i;
-    t = (double)i * c->dt;
-    const dReal *hv = dBodyGetLinearVel(s.heavy);
-    const dReal *hp = dBodyGetPosition(s.heavy);
-    double vy = hv[1], y = hp[1] - s.heavy_y0;
-    if (!c->heavy_fixed) {
-      if (vy < -FALL_SPEED)
-        tk.falling = 1;
-      if (tk.falling && !sum->arrested && vy >= 0 && prev_vy < 0) {
-        double f = -prev_vy / (vy - prev_vy);
-        sum->arrested = 1;
-        sum->arrest_time = t - c->dt + f * c->dt;
-        sum->arrest_drop = -(prev_y + f * (y - prev_y));
-        if (sc->stop_at_arrest) {
-          if (traj) {
-            mb_observe(&s, theta, &o);
-            if ((rc = record(traj, &s, t, &o, err)) != LP_OK)
-              goto done;
-          }
-          break;
-        }
-      }
-    }
-    prev_vy = vy;
-    prev_y = y;
-    int out_now = t >= (double)k_out * sc->output_dt - 1e-9 * c->dt || i == nsteps;
-    if (out_now) {
-      mb_observe(&s, theta, &o);
-      theta = o.theta;
-      track(&tk, t, &o);
-      if (s.cfg.joint_stiffness > 0)
-        tk.max_unexplained = fmax(tk.max_unexplained, mb_unexplained_stretch(&s));
-      if (traj && (rc = record(traj, &s, t, &o, err)) != LP_OK)
-        goto done;
-      if (nodes && (rc = record_nodes(nodes, &s, t, err)) != LP_OK)
-        goto done;
-      memset(&s.impulse, 0, sizeof s.impulse);
-      while ((double)k_out * sc->output_dt <= t + 1e-9 * c->dt)
-        k_out++;
-      if (o.contacts > 0 && o.free_length < s.geo.seg_len) {
-        sum->wound = 1;
-        sum->wound_time = t;
-        snprintf(sum->status, sizeof sum->status, "wound");
-        snprintf(sum->status_detail, sizeof sum->status_detail,
-                 "the light bob reached the rod (free length %.3g m) at t = %.6f s", o.free_length,
-                 t);
-        break;
-      }
-    }
-  }
-
-done:
-  sum->steps = steps;
-  sum->t_stop = t;
-  lp_summary_add(sum, "ode_steps", (double)ode_steps, "");
-  lp_summary_add(sum, "max_substeps", max_substeps, "");
-  if (s.world) {
-    const dReal *hp = dBodyGetPosition(s.heavy);
-    const dReal *hv = dBodyGetLinearVel(s.heavy);
-    sum->final_drop = -(hp[1] - s.heavy_y0);
-    if (rc == LP_OK && !sum->wound && sum->arrested && !c->heavy_fixed &&
-        fabs(hv[1]) < 10 * FALL_SPEED && fabs(sum->final_drop - sum->arrest_drop) < 1e-3) {
-      snprintf(sum->status, sizeof sum->status, "arrested");
-      snprintf(sum->status_detail, sizeof sum->status_detail,
-               "heavy bob at rest from t = %.6f s to t_end", sum->arrest_time);
-    }
-    double e1 = mb_total_energy(&s);
-    lp_summary_add(sum, "energy_start", e0, "J");
-    lp_summary_add(sum, "energy_change", e1 - e0, "J");
-    lp_summary_add(sum, "friction_work", s.friction_work, "J");
-    if (s.drag)
-      lp_summary_add(sum, "drag_work", s.drag_work, "J");
-    lp_summary_add(sum, "energy_unaccounted", e1 - e0 - s.friction_work - s.drag_work, "J");
-  }
-  if (!isfinite(sum->max_wrap))
-    sum->max_wrap = lp_release_wrap(sc);
-  if (!isfinite(sum->min_free_length))
-    sum->min_free_length = sc->free_length;
-  lp_summary_add(sum, "max_stretch", tk.max_stretch, "m");
-  if (sc->multibody.joint_stiffness > 0 || sc->string_elastic)
-    lp_summary_add(sum, "max_unexplained_stretch", tk.max_unexplained, "m");
-  lp_summary_add(sum, "max_penetration", tk.max_depth, "m");
-  lp_summary_add(sum, "max_rod_contacts", tk.max_contacts, "");
-  lp_summary_add(sum, "mean_rod_contacts", tk.samples ? tk.contacts_sum / (double)tk.samples : 0,
-                 "");
-  if (sum->arrested)
-    lp_summary_add(sum, "drift_after_arrest", sum->final_drop - sum->arrest_drop, "m");
-  lp_summary_add(sum, "ode_messages", (double)(ode_messages - messages0), "");
+  sum->steps = r.steps;
+  sum->t_stop = r.t;
+  lp_summary_add(sum, "ode_steps", (double)r.ode_steps, "");
+  lp_summary_add(sum, "max_substeps", r.max_substeps, "");
+  if (s.world)
+    summarise_end_state(&r, rc);
+  summarise_chain(&r, messages0);
   mb_sim_destroy(&s);
   if (rc != LP_OK) {
     snprintf(sum->status, sizeof sum->status, "failed");
@@ -324,7 +401,7 @@ done:
     sum->exit_code = rc == LP_BAD_INPUT ? LP_BAD_INPUT : LP_SIM_FAILED;
   }
   sum->wall_seconds = now_seconds() - wall0;
-  if (steps > 0)
-    lp_summary_add(sum, "wall_per_step", sum->wall_seconds / (double)steps, "s");
+  if (r.steps > 0)
+    lp_summary_add(sum, "wall_per_step", sum->wall_seconds / (double)r.steps, "s");
   return rc;
 }
