@@ -208,9 +208,9 @@ static int same_quantity(const quantity *q, const lp_datum *d) {
   return q->kind == d->kind && (d->kind != LP_MEASURE_COLUMN || strcmp(q->column, d->column) == 0);
 }
 
-int lp_fit_plot(const char *path, const lp_fit_model *fm, const lp_fit_result *res, lp_error *err) {
-  const lp_dataset *ds = fm->data;
-  quantity q[16];
+/* The distinct quantities of the data, in order of appearance: a panel each
+ * (16 at most, beside the residuals' panel). */
+static int distinct_quantities(const lp_dataset *ds, quantity q[16]) {
   int nq = 0;
   for (size_t k = 0; k < ds->n && nq < 16; k++) {
     int found = 0;
@@ -222,132 +222,179 @@ int lp_fit_plot(const char *path, const lp_fit_model *fm, const lp_fit_result *r
       nq++;
     }
   }
+  return nq;
+}
+
+enum { CURVE = 41 }; /* points of the drops' model curve over the mass ratios */
+
+/* The page: the model at the fitted values, the points drawn and the panels. */
+typedef struct fit_plot {
+  const lp_fit_model *fm;
+  const lp_fit_result *res;
+  lp_traj traj; /* the base run, for time series */
+  double y_release;
+  double cx[CURVE], cy[2][CURVE]; /* drop and depth against M/m */
+  int ncurve;
+  double *x, *y, *e, *mx, *my, *rx, *ry; /* measured, model at the data, residuals */
+  double *tx, *ty;                       /* one model curve per time-series quantity */
+  size_t used;                           /* data placed in x, y, e, mx, my */
+  lp_panel panels[17];
+  lp_series series[17][2];
+  char titles[17][96];
+  int npanels;
+} fit_plot;
+
+/* The reduced model's drops over the data's range of mass ratios: it is
+ * cheap enough to draw as a curve. A run that fails leaves a gap. */
+static void drop_curve(fit_plot *p) {
+  const lp_dataset *ds = p->fm->data;
+  double rmin = INFINITY, rmax = -INFINITY;
+  for (size_t g = 0; g < ds->ngroups; g++) {
+    rmin = fmin(rmin, ds->groups[g].mass_ratio);
+    rmax = fmax(rmax, ds->groups[g].mass_ratio);
+  }
+  lp_fit_model curve = *p->fm;
+  lp_data_group one;
+  lp_dataset one_ds = *ds;
+  one_ds.groups = &one;
+  one_ds.ngroups = 1;
+  curve.data = &one_ds;
+  for (int i = 0; i < CURVE; i++) {
+    one.mass_ratio = rmin + (rmax - rmin) * i / (CURVE - 1.0);
+    lp_run_summary s;
+    double yr;
+    lp_error e;
+    lp_error_clear(&e);
+    if (lp_fit_model_run(&curve, p->res->value, 0, NULL, &s, &yr, &e) != LP_OK)
+      continue;
+    double drop = s.arrested ? s.arrest_drop : s.final_drop;
+    p->cx[p->ncurve] = one.mass_ratio;
+    p->cy[0][p->ncurve] = drop;
+    p->cy[1][p->ncurve] = drop - yr;
+    p->ncurve++;
+  }
+}
+
+/* The fitted model against quantity i: the base run's trajectory for a time
+ * series, the drop curve where there is one, else the model at the data. */
+static lp_series fitted_series(const fit_plot *p, const quantity *q, int i, int series_kind,
+                               size_t first, size_t cnt) {
+  if (series_kind) {
+    size_t nt = p->traj.nrows;
+    int col = q->kind == LP_MEASURE_COLUMN ? lp_traj_column(&p->traj, q->column) : LP_COL_HEAVY_Y;
+    double *cyi = p->ty + (size_t)i * (nt + 1);
+    double off = q->kind == LP_MEASURE_HEAVY_Y_ROD ? p->y_release : 0;
+    for (size_t r = 0; r < nt; r++)
+      cyi[r] = lp_traj_at(&p->traj, r, (size_t)col) + off;
+    return (lp_series){p->tx, cyi, NULL, nt, "model, fitted", LP_SERIES_LINE, 1};
+  }
+  if (p->ncurve > 0)
+    return (lp_series){p->cx,
+                       p->cy[q->kind == LP_MEASURE_DEPTH],
+                       NULL,
+                       (size_t)p->ncurve,
+                       "model, fitted",
+                       LP_SERIES_LINE,
+                       1};
+  return (lp_series){p->mx + first, p->my + first, NULL, cnt, "model, fitted", LP_SERIES_POINTS, 1};
+}
+
+/* Quantity i's panel: its measured values with their sigmas, and the model. */
+static void add_quantity_panel(fit_plot *p, const quantity *q, int i) {
+  const lp_dataset *ds = p->fm->data;
+  const lp_fit_result *res = p->res;
+  size_t first = p->used;
+  for (size_t k = 0; k < ds->n; k++) {
+    const lp_datum *d = &ds->d[k];
+    if (!same_quantity(q, d))
+      continue;
+    p->x[p->used] = datum_x(p->fm, d);
+    p->y[p->used] = d->value;
+    p->e[p->used] = res->sigma_estimated ? res->sigma_scale : d->sigma;
+    p->mx[p->used] = p->x[p->used];
+    p->my[p->used] = res->model[k];
+    p->used++;
+  }
+  size_t cnt = p->used - first;
+  const lp_datum probe = {q->kind, "", 0, 0, 0, 0, 0, 0, ""};
+  int series_kind = is_series(&probe);
+  const int panel = p->npanels;
+  lp_series *se = p->series[panel];
+  se[0] = (lp_series){
+      p->x + first, p->y + first, p->e + first, cnt, "measured", LP_SERIES_ERRORBARS, 2};
+  se[1] = fitted_series(p, q, i, series_kind, first, cnt);
+  const char *what = q->kind == LP_MEASURE_COLUMN ? q->column : lp_measure_name(&probe);
+  snprintf(p->titles[panel], sizeof p->titles[panel], "%s against %s", what,
+           series_kind ? "time" : "M/m");
+  p->panels[panel] = (lp_panel){p->titles[panel],
+                                series_kind ? "t (s)" : "M/m",
+                                q->kind == LP_MEASURE_COLUMN ? q->column : "m",
+                                se,
+                                2,
+                                0,
+                                0,
+                                emptiest_corner(se, 2),
+                                0};
+  p->npanels++;
+}
+
+/* Every datum's normalised residual in file order: where the model misses. */
+static void add_residual_panel(fit_plot *p) {
+  const size_t n = p->fm->data->n;
+  const int panel = p->npanels;
+  for (size_t k = 0; k < n; k++) {
+    p->rx[k] = (double)k;
+    p->ry[k] = p->res->residual[k];
+  }
+  p->series[panel][0] =
+      (lp_series){p->rx, p->ry, NULL, n, "(model - measured) / sigma", LP_SERIES_POINTS, 2};
+  p->panels[panel] = (lp_panel){"normalised residuals",
+                                "datum (file order)",
+                                "residual",
+                                p->series[panel],
+                                1,
+                                0,
+                                0,
+                                emptiest_corner(p->series[panel], 1),
+                                0};
+  p->npanels++;
+}
+
+int lp_fit_plot(const char *path, const lp_fit_model *fm, const lp_fit_result *res, lp_error *err) {
+  const lp_dataset *ds = fm->data;
+  quantity q[16];
+  int nq = distinct_quantities(ds, q);
   /* The model at the fitted values: the base run's trajectory for time
    * series; for drops, a curve over the mass ratios (reduced), or its values
    * at the rows (multibody: its runs are dear). */
-  lp_traj traj = {0};
+  fit_plot p = {.fm = fm, .res = res};
   lp_run_summary sum;
-  double y_release = 0, t0 = 0;
+  double t0 = 0;
   for (int j = 0; j < fm->np; j++)
     if (!fm->par[j].key)
       t0 = res->value[j];
   if (fm->need_base &&
-      lp_fit_model_run(fm, res->value, -1, &traj, &sum, &y_release, err) != LP_OK) {
-    lp_traj_free(&traj);
+      lp_fit_model_run(fm, res->value, -1, &p.traj, &sum, &p.y_release, err) != LP_OK) {
+    lp_traj_free(&p.traj);
     return err->code;
   }
-  enum { CURVE = 41 };
-  double cx[CURVE], cy[2][CURVE];
-  int ncurve = 0;
-  if (ds->ngroups > 0 && fm->model == LP_MODEL_REDUCED) {
-    double rmin = INFINITY, rmax = -INFINITY;
-    for (size_t g = 0; g < ds->ngroups; g++) {
-      rmin = fmin(rmin, ds->groups[g].mass_ratio);
-      rmax = fmax(rmax, ds->groups[g].mass_ratio);
-    }
-    lp_fit_model curve = *fm;
-    lp_data_group one;
-    lp_dataset one_ds = *ds;
-    one_ds.groups = &one;
-    one_ds.ngroups = 1;
-    curve.data = &one_ds;
-    for (int i = 0; i < CURVE; i++) {
-      one.mass_ratio = rmin + (rmax - rmin) * i / (CURVE - 1.0);
-      lp_run_summary s;
-      double yr;
-      lp_error e;
-      lp_error_clear(&e);
-      if (lp_fit_model_run(&curve, res->value, 0, NULL, &s, &yr, &e) != LP_OK)
-        continue;
-      double drop = s.arrested ? s.arrest_drop : s.final_drop;
-      cx[ncurve] = one.mass_ratio;
-      cy[0][ncurve] = drop;
-      cy[1][ncurve] = drop - yr;
-      ncurve++;
-    }
-  }
-  size_t n = ds->n, nt = traj.nrows;
-  double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y), *e = malloc(n * sizeof *e);
-  double *mx = malloc(n * sizeof *mx), *my = malloc(n * sizeof *my);
-  double *rx = malloc(n * sizeof *rx), *ry = malloc(n * sizeof *ry);
-  /* one model curve per time-series quantity */
-  double *tx = malloc((nt + 1) * sizeof *tx), *ty = malloc((size_t)nq * (nt + 1) * sizeof *ty);
-  lp_panel panels[17];
-  lp_series series[17][2];
-  char titles[17][96];
-  int np = 0;
-  size_t used = 0;
+  if (ds->ngroups > 0 && fm->model == LP_MODEL_REDUCED)
+    drop_curve(&p);
+  size_t n = ds->n, nt = p.traj.nrows;
+  p.x = malloc(n * sizeof *p.x), p.y = malloc(n * sizeof *p.y), p.e = malloc(n * sizeof *p.e);
+  p.mx = malloc(n * sizeof *p.mx), p.my = malloc(n * sizeof *p.my);
+  p.rx = malloc(n * sizeof *p.rx), p.ry = malloc(n * sizeof *p.ry);
+  p.tx = malloc((nt + 1) * sizeof *p.tx), p.ty = malloc((size_t)nq * (nt + 1) * sizeof *p.ty);
   for (size_t r = 0; r < nt; r++)
-    tx[r] = lp_traj_at(&traj, r, LP_COL_T) + t0; /* the data's clock */
-  for (int i = 0; i < nq; i++) {
-    size_t first = used;
-    for (size_t k = 0; k < n; k++) {
-      const lp_datum *d = &ds->d[k];
-      if (!same_quantity(&q[i], d))
-        continue;
-      x[used] = datum_x(fm, d);
-      y[used] = d->value;
-      e[used] = res->sigma_estimated ? res->sigma_scale : d->sigma;
-      mx[used] = x[used];
-      my[used] = res->model[k];
-      used++;
-    }
-    size_t cnt = used - first;
-    const lp_datum probe = {q[i].kind, "", 0, 0, 0, 0, 0, 0, ""};
-    int series_kind = is_series(&probe);
-    lp_series *se = series[np];
-    se[0] = (lp_series){x + first, y + first, e + first, cnt, "measured", LP_SERIES_ERRORBARS, 2};
-    if (series_kind) {
-      int col =
-          q[i].kind == LP_MEASURE_COLUMN ? lp_traj_column(&traj, q[i].column) : LP_COL_HEAVY_Y;
-      double *cyi = ty + (size_t)i * (nt + 1);
-      double off = q[i].kind == LP_MEASURE_HEAVY_Y_ROD ? y_release : 0;
-      for (size_t r = 0; r < nt; r++)
-        cyi[r] = lp_traj_at(&traj, r, (size_t)col) + off;
-      se[1] = (lp_series){tx, cyi, NULL, nt, "model, fitted", LP_SERIES_LINE, 1};
-    } else if (ncurve > 0) {
-      se[1] = (lp_series){cx,
-                          cy[q[i].kind == LP_MEASURE_DEPTH],
-                          NULL,
-                          (size_t)ncurve,
-                          "model, fitted",
-                          LP_SERIES_LINE,
-                          1};
-    } else {
-      se[1] = (lp_series){mx + first, my + first, NULL, cnt, "model, fitted", LP_SERIES_POINTS, 1};
-    }
-    const char *what = q[i].kind == LP_MEASURE_COLUMN ? q[i].column : lp_measure_name(&probe);
-    snprintf(titles[np], sizeof titles[np], "%s against %s", what, series_kind ? "time" : "M/m");
-    panels[np] = (lp_panel){titles[np],
-                            series_kind ? "t (s)" : "M/m",
-                            q[i].kind == LP_MEASURE_COLUMN ? q[i].column : "m",
-                            se,
-                            2,
-                            0,
-                            0,
-                            emptiest_corner(se, 2),
-                            0};
-    np++;
-  }
-  for (size_t k = 0; k < n; k++) {
-    rx[k] = (double)k;
-    ry[k] = res->residual[k];
-  }
-  series[np][0] = (lp_series){rx, ry, NULL, n, "(model - measured) / sigma", LP_SERIES_POINTS, 2};
-  panels[np] = (lp_panel){"normalised residuals",
-                          "datum (file order)",
-                          "residual",
-                          series[np],
-                          1,
-                          0,
-                          0,
-                          emptiest_corner(series[np], 1),
-                          0};
-  np++;
-  int cols = np <= 2 ? np : 2;
-  int rows = (np + cols - 1) / cols;
-  int rc = lp_plot_write(path, panels, (size_t)np, cols, 640 * cols, 460 * rows, err);
-  free(x), free(y), free(e), free(mx), free(my), free(rx), free(ry), free(tx), free(ty);
-  lp_traj_free(&traj);
+    p.tx[r] = lp_traj_at(&p.traj, r, LP_COL_T) + t0; /* the data's clock */
+  for (int i = 0; i < nq; i++)
+    add_quantity_panel(&p, &q[i], i);
+  add_residual_panel(&p);
+  int cols = p.npanels <= 2 ? p.npanels : 2;
+  int rows = (p.npanels + cols - 1) / cols;
+  int rc = lp_plot_write(path, p.panels, (size_t)p.npanels, cols, 640 * cols, 460 * rows, err);
+  free(p.x), free(p.y), free(p.e), free(p.mx), free(p.my);
+  free(p.rx), free(p.ry), free(p.tx), free(p.ty);
+  lp_traj_free(&p.traj);
   return rc;
 }
