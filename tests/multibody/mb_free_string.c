@@ -103,26 +103,143 @@ static int measure(const mb_sim *s, const lp_scenario *sc, const mb_obs *o, free
   return 0;
 }
 
-int main(int argc, char **argv) {
-  int every = 10;
-  const char *row = NULL, *plot_path = NULL;
+/* The command line: the options, then the scenario's overrides. */
+typedef struct options {
+  int every;
+  const char *row, *plot_path;
   const char *sets[64];
-  int nsets = 0;
+  int nsets;
+} options;
+
+static void parse_args(int argc, char **argv, options *op) {
+  op->every = 10;
+  op->row = op->plot_path = NULL;
+  op->nsets = 0;
   for (int i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--every") == 0 && i + 1 < argc)
-      every = atoi(argv[++i]);
+      op->every = atoi(argv[++i]);
     else if (strcmp(argv[i], "--row") == 0 && i + 1 < argc)
-      row = argv[++i];
+      op->row = argv[++i];
     else if (strcmp(argv[i], "--plot") == 0 && i + 1 < argc)
-      plot_path = argv[++i];
-    else if (nsets < 64)
-      sets[nsets++] = argv[i];
+      op->plot_path = argv[++i];
+    else if (op->nsets < 64)
+      op->sets[op->nsets++] = argv[i];
   }
+}
+
+/* The markdown row's figures: the free side at the arrest, and its extremes
+ * up to it (the lead's with its time). */
+typedef struct extremes {
+  free_side worst, at_arrest;
+  double lead_t, arrest_t, arrest_drop;
+} extremes;
+
+/* Step i as multibody_model.c takes it, split where the tension asks; 3 on a
+ * solver failure (err set). */
+static int step_chain(mb_sim *s, const lp_multibody_config *c, long i, lp_error *err) {
+  int k = c->auto_substep
+              ? lp_mb_substeps(c->dt, s->geo.seg_mass, s->geo.seg_len, 1.25 * mb_peak_tension(s))
+              : 1;
+  for (int j = 0; j < k; j++)
+    if (mb_step(s, (double)(i - 1) * c->dt + j * (c->dt / k), c->dt / k, err) != LP_OK)
+      return 3;
+  return 0;
+}
+
+static void note_extremes(extremes *x, const free_side *f, double t) {
+  if (f->lead > x->worst.lead) {
+    x->worst.lead = f->lead;
+    x->lead_t = t;
+  }
+  x->worst.bow = fmax(x->worst.bow, f->bow);
+  x->worst.I_ratio = fmin(x->worst.I_ratio, f->I_ratio);
+  x->worst.B_ratio = fmin(x->worst.B_ratio, f->B_ratio);
+}
+
+/* Runs the chain to t_end (with --row, to the arrest), measuring the free
+ * side at the output rows, the plot's shape times and the arrest. */
+static int sample_run(mb_sim *s, const lp_scenario *sc, const options *op, extremes *x,
+                      shape *shapes, int *nshapes, lp_error *err) {
+  const lp_multibody_config *c = &sc->multibody;
+  const long nsteps = (long)ceil(sc->t_end / c->dt - 1e-9);
+  const long per_out = (long)llround(sc->output_dt / c->dt) * op->every;
+  const long per_shape = (long)llround(0.05 / c->dt); /* the plot's shapes, every 0.05 s */
+  double theta = sc->theta0, prev_vy = 0;
+  int falling = 0;
+  mb_obs o;
+  int rc = 0;
+  for (long i = 1; i <= nsteps && !(op->row && !isnan(x->arrest_t)); i++) {
+    if ((rc = step_chain(s, c, i, err)) != 0) {
+      fprintf(stderr, "mb_free_string: %s\n", err->msg);
+      break;
+    }
+    double t = (double)i * c->dt, vy = dBodyGetLinearVel(s->heavy)[1];
+    falling |= vy < -FALL_SPEED;
+    int arrested = falling && isnan(x->arrest_t) && vy >= 0 && prev_vy < 0;
+    prev_vy = vy;
+    if (i % per_out && i % per_shape && !arrested)
+      continue;
+    mb_observe(s, theta, &o);
+    theta = o.theta;
+    free_side f;
+    int keep = op->plot_path && *nshapes < MAX_SHAPES && isnan(x->arrest_t) && i % per_shape == 0;
+    if (measure(s, sc, &o, &f, keep ? &shapes[*nshapes] : NULL) != 0)
+      continue;
+    if (keep)
+      snprintf(shapes[(*nshapes)++].label, sizeof shapes[0].label, "t = %.2f s", t);
+    if (arrested) {
+      x->arrest_t = t;
+      x->arrest_drop = -o.heavy_y;
+      x->at_arrest = f;
+    }
+    if ((isnan(x->arrest_t) || arrested) && (i % per_out == 0 || arrested))
+      note_extremes(x, &f, t);
+    if (!op->row && i % per_out == 0)
+      printf("%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.4g,%.4g,%.4g,%.4g\n", t, o.heavy_y, o.theta,
+             o.theta_dot, o.free_length, o.wrap, f.lead, f.bow, f.lag, f.I_ratio, f.B_ratio);
+  }
+  return rc;
+}
+
+static void print_row(const char *row, const lp_scenario *sc, const extremes *x) {
+  if (isnan(x->arrest_t))
+    printf("| %s | no arrest by %.2f s | | %.2f at %.2f s | | %.2f | %.2f | %.2f |\n", row,
+           sc->t_end, x->worst.lead, x->lead_t, x->worst.bow, x->worst.I_ratio, x->worst.B_ratio);
+  else
+    printf("| %s | %.3f s, %.5f m | %.2f | %.2f at %.2f s | %.2f | %.2f | %.2f | %.2f |\n", row,
+           x->arrest_t, x->arrest_drop, x->at_arrest.lead, x->worst.lead, x->lead_t,
+           x->at_arrest.bow, x->worst.bow, x->worst.I_ratio, x->worst.B_ratio);
+}
+
+/* Each sampled string solid beside its chord dashed, in one colour a time. */
+static int plot_shapes(const char *path, const shape *shapes, int nshapes, lp_error *err) {
+  lp_series series[2 * MAX_SHAPES];
+  for (int q = 0; q < nshapes; q++) {
+    series[2 * q] = (lp_series){shapes[q].x,     shapes[q].y,    NULL,     shapes[q].n,
+                                shapes[q].label, LP_SERIES_LINE, 1 + q % 9};
+    series[2 * q + 1] =
+        (lp_series){shapes[q].cx, shapes[q].cy, NULL, 2, NULL, LP_SERIES_DASHED, 1 + q % 9};
+  }
+  lp_panel panel = {"The chain's free string (solid) and its chord (dashed), every 0.05 s",
+                    "x (m)",
+                    "y (m)",
+                    series,
+                    (size_t)(2 * nshapes),
+                    1,
+                    0,
+                    3,
+                    0};
+  return lp_plot_write(path, &panel, 1, 1, 1000, 800, err);
+}
+
+int main(int argc, char **argv) {
+  options op;
+  parse_args(argc, argv, &op);
   lp_scenario sc;
   lp_error err;
   mbc_config none = {NULL, 0};
-  if (every < 1 || mbc_scenario(&sc, sets, nsets, &none, &err) != LP_OK) {
-    fprintf(stderr, "mb_free_string: %s\n", every < 1 ? "--every must be >= 1" : err.msg);
+  if (op.every < 1 || mbc_scenario(&sc, op.sets, op.nsets, &none, &err) != LP_OK) {
+    fprintf(stderr, "mb_free_string: %s\n", op.every < 1 ? "--every must be >= 1" : err.msg);
     return 2;
   }
   dInitODE2(0);
@@ -132,93 +249,18 @@ int main(int argc, char **argv) {
     fprintf(stderr, "mb_free_string: %s\n", err.msg);
     return 3;
   }
-  const lp_multibody_config *c = &sc.multibody;
-  if (!row)
+  if (!op.row)
     printf("t,heavy_y,theta,theta_dot,free_length,wrap,lead,bow,lag,I_ratio,B_ratio\n");
-  const long nsteps = (long)ceil(sc.t_end / c->dt - 1e-9);
-  const long per_out = (long)llround(sc.output_dt / c->dt) * every;
-  const long per_shape = (long)llround(0.05 / c->dt); /* the plot's shapes, every 0.05 s */
-  double theta = sc.theta0, prev_vy = 0, arrest_t = NAN, arrest_drop = NAN;
-  int falling = 0;
-  free_side worst = {-INFINITY, 0, 0, INFINITY, INFINITY, 0, 0}, at_arrest = {0};
-  double lead_t = 0;
+  extremes x = {
+      .worst = {-INFINITY, 0, 0, INFINITY, INFINITY, 0, 0}, .arrest_t = NAN, .arrest_drop = NAN};
   static shape shapes[MAX_SHAPES];
   int nshapes = 0;
-  mb_obs o;
-  int rc = 0;
-  for (long i = 1; i <= nsteps && !(row && !isnan(arrest_t)); i++) {
-    int k = c->auto_substep
-                ? lp_mb_substeps(c->dt, s.geo.seg_mass, s.geo.seg_len, 1.25 * mb_peak_tension(&s))
-                : 1;
-    for (int j = 0; j < k && rc == 0; j++)
-      if (mb_step(&s, (double)(i - 1) * c->dt + j * (c->dt / k), c->dt / k, &err) != LP_OK)
-        rc = 3;
-    if (rc) {
-      fprintf(stderr, "mb_free_string: %s\n", err.msg);
-      break;
-    }
-    double t = (double)i * c->dt, vy = dBodyGetLinearVel(s.heavy)[1];
-    falling |= vy < -FALL_SPEED;
-    int arrested = falling && isnan(arrest_t) && vy >= 0 && prev_vy < 0;
-    prev_vy = vy;
-    if (i % per_out && i % per_shape && !arrested)
-      continue;
-    mb_observe(&s, theta, &o);
-    theta = o.theta;
-    free_side f;
-    int keep = plot_path && nshapes < MAX_SHAPES && isnan(arrest_t) && i % per_shape == 0;
-    if (measure(&s, &sc, &o, &f, keep ? &shapes[nshapes] : NULL) != 0)
-      continue;
-    if (keep)
-      snprintf(shapes[nshapes++].label, sizeof shapes[0].label, "t = %.2f s", t);
-    if (arrested) {
-      arrest_t = t;
-      arrest_drop = -o.heavy_y;
-      at_arrest = f;
-    }
-    if ((isnan(arrest_t) || arrested) && (i % per_out == 0 || arrested)) {
-      if (f.lead > worst.lead) {
-        worst.lead = f.lead;
-        lead_t = t;
-      }
-      worst.bow = fmax(worst.bow, f.bow);
-      worst.I_ratio = fmin(worst.I_ratio, f.I_ratio);
-      worst.B_ratio = fmin(worst.B_ratio, f.B_ratio);
-    }
-    if (!row && i % per_out == 0)
-      printf("%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.4g,%.4g,%.4g,%.4g\n", t, o.heavy_y, o.theta,
-             o.theta_dot, o.free_length, o.wrap, f.lead, f.bow, f.lag, f.I_ratio, f.B_ratio);
-  }
-  if (row) {
-    if (isnan(arrest_t))
-      printf("| %s | no arrest by %.2f s | | %.2f at %.2f s | | %.2f | %.2f | %.2f |\n", row,
-             sc.t_end, worst.lead, lead_t, worst.bow, worst.I_ratio, worst.B_ratio);
-    else
-      printf("| %s | %.3f s, %.5f m | %.2f | %.2f at %.2f s | %.2f | %.2f | %.2f | %.2f |\n", row,
-             arrest_t, arrest_drop, at_arrest.lead, worst.lead, lead_t, at_arrest.bow, worst.bow,
-             worst.I_ratio, worst.B_ratio);
-  }
-  if (plot_path && nshapes > 0) {
-    lp_series series[2 * MAX_SHAPES];
-    for (int q = 0; q < nshapes; q++) {
-      series[2 * q] = (lp_series){shapes[q].x,     shapes[q].y,    NULL,     shapes[q].n,
-                                  shapes[q].label, LP_SERIES_LINE, 1 + q % 9};
-      series[2 * q + 1] =
-          (lp_series){shapes[q].cx, shapes[q].cy, NULL, 2, NULL, LP_SERIES_DASHED, 1 + q % 9};
-    }
-    lp_panel panel = {"The chain's free string (solid) and its chord (dashed), every 0.05 s",
-                      "x (m)",
-                      "y (m)",
-                      series,
-                      (size_t)(2 * nshapes),
-                      1,
-                      0,
-                      3,
-                      0};
-    if (lp_plot_write(plot_path, &panel, 1, 1, 1000, 800, &err) != LP_OK) {
-      fprintf(stderr, "mb_free_string: %s\n", err.msg);
-      rc = 2;
-    }
+  int rc = sample_run(&s, &sc, &op, &x, shapes, &nshapes, &err);
+  if (op.row)
+    print_row(op.row, &sc, &x);
+  if (op.plot_path && nshapes > 0 && plot_shapes(op.plot_path, shapes, nshapes, &err) != LP_OK) {
+    fprintf(stderr, "mb_free_string: %s\n", err.msg);
+    rc = 2;
   }
   for (int q = 0; q < nshapes; q++) {
     free(shapes[q].x);
