@@ -9,6 +9,11 @@
  * compiler unroll the loop and drop its run-time length and overlap checks,
  * which for four elements cost more than the arithmetic. */
 enum { STATE_N = 4 };
+/* The largest state the kernels take: preset links at 64 links (2 (K + 1)),
+ * LP_REDUCED_MAXSTATE. Beyond a handful the library's kernels still lose to
+ * these: its fused linear combination spends some twenty instructions per
+ * multiply-add on an 18-number state (preset links at K = 8). */
+enum { SMALL_MAX = 130 };
 #define FOR_EACH(i, n, stmt)                                                                       \
   do {                                                                                             \
     if ((n) == STATE_N) {                                                                          \
@@ -88,8 +93,8 @@ static realtype max_norm(N_Vector x) {
 static int linear_combination(int nv, realtype *c, N_Vector *x, N_Vector z) {
   sunindextype n = LEN(z);
   realtype *zd = DATA(z);
-  realtype acc[16];
-  if (n > 16) /* not a small vector after all: the library's own kernel */
+  realtype acc[SMALL_MAX];
+  if (n > SMALL_MAX) /* not a small vector after all: the library's own kernel */
     return N_VLinearCombination_Serial(nv, c, x, z);
   const realtype *x0 = DATA(x[0]);
   FOR_EACH(i, n, acc[i] = c[0] * x0[i]);
@@ -113,7 +118,7 @@ static int scale_add_multi(int nv, realtype *a, N_Vector x, N_Vector *y, N_Vecto
 }
 
 void lp_nvector_small_install(N_Vector v) {
-  if (LEN(v) > 16)
+  if (LEN(v) > SMALL_MAX)
     return;
   N_Vector_Ops o = v->ops;
   o->nvlinearsum = linear_sum;

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Preset links: the free light-side string as K equal rigid links, each of
- * length a = l / K, that share the free length l as the string winds and
- * unwinds; the wrap, the hanging side, the capstan and the events are the
+/* Preset links: the free light-side string as K rigid links that share the
+ * free length l in fixed fractions (the nodes at (j / K)^2 of l) as the
+ * string winds and unwinds; the wrap, the hanging side, the capstan and the events are the
  * massive preset's. docs/reduced_links.md derives what is computed here:
  *
  * Generalised coordinates phi_1..phi_K (the links' angles) and y; l = L +
@@ -11,7 +11,7 @@
  * of the material accelerations, with the one term the form needs at each
  * node between two links: material passes through the node (the nodes sit at
  * fixed fractions of l, not on the material) and turns there, which takes the
- * force lambda w^2 (e_{j+1} - e_j) at the flow speed w = (1 - j / K) l'.
+ * force lambda w^2 (e_{j+1} - e_j) at the flow speed w = (1 - W_j) l'.
  * Friction does no virtual work in the angles (turning a link at fixed y
  * moves no wrapped string), so the K angle equations are friction-free; the
  * y equation is the capstan of the heavy, moving string (reduced_massive.c)
@@ -19,12 +19,13 @@
  * of Lagrange's y equation.
  *
  * The free side's sums are written in the coordinates (phi, l), where each
- * link's Jacobian is a few vectors (Lambda_k, gamma_j below), and carried to
- * (phi, y) by l'' = y'' - r phi_1''. */
+ * link's Jacobian is a few vectors (Lambda_k, gamma_j below), and the
+ * equations are solved there in O(K) (free_inertia: the mass matrix of a
+ * serial chain in absolute angles is diagonal plus semiseparable), y'' from
+ * l'' = y'' - r phi_1''. */
 #include "reduced_links.h"
 
 #include <math.h>
-#include <sundials/sundials_dense.h>
 
 #include "reduced_massive.h"
 
@@ -106,14 +107,21 @@ static void chain_of(const lp_reduced_params *p, const double *s, double y_dot, 
 }
 
 /* Lagrange's equations of the free side in the coordinates (phi_1..phi_K, l):
- * mass matrix mass[i][j] (i, j <= K, K the index of l), the velocity terms
- * h and the generalised gravity force grav. */
+ * the velocity terms h and the generalised gravity force grav (index K is
+ * l's); the mass matrix is free_inertia's, below. */
 typedef struct free_terms {
-  double mass[LP_LINKS_MAX + 1][LP_LINKS_MAX + 1];
   double h[LP_LINKS_MAX + 1], grav[LP_LINKS_MAX + 1];
 } free_terms;
 
-static void mass_matrix(const lp_reduced_params *p, const free_chain *c, free_terms *f) {
+/* The mass matrix written out, mass[i][j] (i, j <= K, K the index of l): the
+ * kinetic energy's, for lp_links_energy. The equations of motion use the
+ * same matrix in its structured form (free_inertia), so that the energy's
+ * constancy checks the one against the other. */
+typedef struct free_mass {
+  double mass[LP_LINKS_MAX + 1][LP_LINKS_MAX + 1];
+} free_mass;
+
+static void mass_matrix(const lp_reduced_params *p, const free_chain *c, free_mass *f) {
   const int K = c->K;
   const double lam = p->lambda_string, m = p->m, r = p->r;
   /* beyond the link k: the string's mass and its sum of a_j gamma_j */
@@ -208,51 +216,119 @@ static void gravity_terms(const lp_reduced_params *p, const free_chain *c, free_
   f->grav[K] = -g * (lam * sum_gamma.y + m * c->gamma_bob.y);
 }
 
-/* The free side's terms in the coordinates (phi, y): T^T (.) T with
- * l = y - r phi_1 + const, so l'' = y'' - r phi_1''. */
-static void to_heavy_coordinates(const lp_reduced_params *p, int K, free_terms *f) {
-  const double r = p->r;
-  double m00 = f->mass[0][0], m0l = f->mass[0][K], mll = f->mass[K][K];
-  for (int j = 1; j <= K; j++) {
-    f->mass[0][j] -= r * f->mass[K][j];
-    f->mass[j][0] = f->mass[0][j];
+/* The free side's mass matrix in (phi, l), held in the form its entries take
+ * rather than as a table. For p < q, M_pq = Lambda_p . U_q with
+ * U_q = (m_>q + m) Lambda_q + lambda a_q^2 / 2 t_q (everything beyond link q
+ * moves with Lambda_q, link q's own string with xi t_q), and on the diagonal
+ * M_qq = Lambda_q . U_q + D_q, D_q = -lambda a_q^3 / 6 (+ lambda a_1 r^2 for
+ * q = 1): a diagonal-plus-semiseparable matrix of rank 2, the form every
+ * serial chain's inertia takes in absolute angles. The l row is a border:
+ * border[q] = M_ql, corner = M_ll. A linear system in it is solved in O(K)
+ * by eliminating the links from the far end inwards, each step the inertia of
+ * everything beyond link p as felt at its inner node (a symmetric 2 x 2
+ * matrix: the articulated-body recursion of a planar chain), then a sweep out
+ * from the rod; the l row by its Schur complement. mass_matrix above is the
+ * same matrix written out, for the energy. */
+typedef struct free_inertia {
+  int K;
+  vec2 lever[LP_LINKS_MAX], reach[LP_LINKS_MAX]; /* Lambda_q, U_q */
+  double own[LP_LINKS_MAX];                      /* D_q */
+  double border[LP_LINKS_MAX], corner;           /* M_ql, M_ll */
+  /* the elimination: pivots s_p and couplings w_p (x_p = (b_p - Lambda_p . g) / s_p -
+   * w_p . F / s_p), the border's solution A^-1 border and the l pivot */
+  double pivot[LP_LINKS_MAX];
+  vec2 couple[LP_LINKS_MAX];
+  double border_solved[LP_LINKS_MAX], corner_pivot;
+} free_inertia;
+
+static void inertia_of(const lp_reduced_params *p, const free_chain *c, free_inertia *f) {
+  const int K = c->K;
+  const double lam = p->lambda_string, m = p->m, r = p->r;
+  f->K = K;
+  vec2 beyond = scaled(m, c->gamma_bob); /* lambda sum_{j>q} a_j gamma_j + m gamma_bob */
+  double mass_beyond = 0, gg = 0;
+  for (int q = K - 1; q >= 0; q--) {
+    double a = c->len[q];
+    f->lever[q] = c->lever[q];
+    f->reach[q] = axpy(scaled(mass_beyond + m, c->lever[q]), lam * 0.5 * a * a, c->t[q]);
+    f->own[q] = -lam * a * a * a / 6 + (q == 0 ? lam * a * r * r : 0);
+    f->border[q] = dot(c->lever[q], beyond) + lam * 0.5 * a * a * dot(c->t[q], c->gamma[q]) +
+                   (q == 0 ? lam * a * r : 0);
+    beyond = axpy(beyond, lam * a, c->gamma[q]);
+    mass_beyond += lam * a;
+    gg += a * dot(c->gamma[q], c->gamma[q]);
   }
-  f->mass[0][0] = m00 - 2 * r * m0l + r * r * mll;
-  f->h[0] -= r * f->h[K];
-  f->grav[0] -= r * f->grav[K];
+  f->corner = lam * gg + m * dot(c->gamma_bob, c->gamma_bob);
 }
 
-static void free_terms_of(const lp_reduced_params *p, const double *s, double y_dot, free_chain *c,
-                          free_terms *f) {
-  chain_of(p, s, y_dot, c);
-  mass_matrix(p, c, f);
-  velocity_terms(p, c, f);
-  gravity_terms(p, c, f);
-  to_heavy_coordinates(p, c->K, f);
+/* x = A^-1 b for the angle block A, from its elimination. */
+static void solve_angles(const free_inertia *f, const double *b, double *x) {
+  const int K = f->K;
+  double alpha[LP_LINKS_MAX];
+  vec2 g = v2(0, 0);
+  for (int q = K - 1; q >= 0; q--) {
+    alpha[q] = (b[q] - dot(f->lever[q], g)) / f->pivot[q];
+    g = axpy(g, alpha[q], f->couple[q]);
+  }
+  vec2 F = v2(0, 0);
+  for (int q = 0; q < K; q++) {
+    x[q] = alpha[q] - dot(f->couple[q], F) / f->pivot[q];
+    F = axpy(F, x[q], f->lever[q]);
+  }
 }
 
-/* Solves A x = b for n unknowns, A symmetric positive definite (a kinetic
- * energy's matrix), with SUNDIALS' dense Cholesky factorisation; A is
- * column-major, n x n. 0, or -1 when A is not positive definite. */
-static int dense_solve(double *A, int n, double *b) {
-  double *cols[LP_LINKS_MAX + 1];
-  for (int j = 0; j < n; j++)
-    cols[j] = A + (size_t)j * (size_t)n;
-  if (SUNDlsMat_densePOTRF(cols, n) != 0)
+/* The elimination of the angle block and of the l row. 0, or -1 when a pivot
+ * is not positive (the matrix of a kinetic energy is positive definite). */
+static int factor_inertia(free_inertia *f) {
+  const int K = f->K;
+  double P[3] = {0, 0, 0}; /* the symmetric 2 x 2 inertia beyond: xx, xy, yy */
+  for (int q = K - 1; q >= 0; q--) {
+    vec2 L = f->lever[q];
+    vec2 PL = v2(P[0] * L.x + P[1] * L.y, P[1] * L.x + P[2] * L.y);
+    vec2 w = add(PL, f->reach[q]);
+    double s = f->own[q] + dot(L, f->reach[q]) + dot(L, PL);
+    if (!(s > 0))
+      return -1;
+    f->pivot[q] = s;
+    f->couple[q] = w;
+    P[0] -= w.x * w.x / s;
+    P[1] -= w.x * w.y / s;
+    P[2] -= w.y * w.y / s;
+  }
+  solve_angles(f, f->border, f->border_solved);
+  double sigma = f->corner;
+  for (int q = 0; q < K; q++)
+    sigma -= f->border[q] * f->border_solved[q];
+  if (!(sigma > 0))
     return -1;
-  SUNDlsMat_densePOTRS(cols, n, b);
+  f->corner_pivot = sigma;
   return 0;
 }
 
+/* u = M^-1 v in (phi, l): v[0..K-1] the angles', v[K] l's. */
+static void solve_free(const free_inertia *f, const double *v, double *u) {
+  const int K = f->K;
+  solve_angles(f, v, u);
+  double ul = v[K];
+  for (int q = 0; q < K; q++)
+    ul -= f->border[q] * u[q];
+  ul /= f->corner_pivot;
+  for (int q = 0; q < K; q++)
+    u[q] -= f->border_solved[q] * ul;
+  u[K] = ul;
+}
+
 /* The accelerations of a mode: acc[0..K-1] the links' angular accelerations
- * (acc[0] phi_1''), acc[K] = y''; the tension at the tangent point. While the
- * heavy bob is stuck y' = y'' = 0 and the K angle equations stand alone;
- * while it slides the capstan closes the system:
+ * (acc[0] phi_1''), acc[K] = y''; the tension at the tangent point. Solved in
+ * (phi, l), where the heavy bob's y'' = w . u, w = (r, 0, .., 0, 1) (l'' =
+ * y'' - r phi_1''), and the free side's pull at P is T_r = f_l - (M u)_l,
+ * f = grav - h. While the heavy bob slides the capstan closes the system:
  *     H (y'' + g) = T_v = (T_r - lambda y'^2) E + lambda y'^2 - W y'' - lambda r g G,
- *     T_r = -(mass[K] . acc + h[K] - grav[K])  (the free side's pull at P),
- * E, W, G as reduced_massive.c. Divided by E the y equation keeps the matrix
- * symmetric and positive definite: the free side's mass matrix with (H + W) / E
- * added to its y entry. */
+ * E, W, G as reduced_massive.c, that is T_r = kappa y'' - s with
+ *     kappa = (H + W) / E,  s = -(H g + lambda y'^2 (E - 1) + lambda r g G) / E,
+ * or (M + kappa w w^T) u = f + s w: by Sherman-Morrison from M^-1 f and M^-1 w.
+ * While it is stuck y'' = w . u = 0, T_r the constraint's multiplier:
+ * M u + T_r w = f. In both, u = M^-1 f - T_r M^-1 w. */
 static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
                          double *acc, double *tension_light) {
   const int K = p->links;
@@ -260,35 +336,45 @@ static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const d
   const double y_dot = stuck ? 0.0 : s[LP_Y_DOT];
   free_chain c;
   free_terms f;
-  free_terms_of(p, s, y_dot, &c, &f);
-  const int n = stuck ? K : K + 1;
-  double A[(LP_LINKS_MAX + 1) * (LP_LINKS_MAX + 1)];
-  for (int j = 0; j < n; j++)
-    for (int i = 0; i < n; i++)
-      A[j * n + i] = f.mass[i][j];
+  free_inertia in;
+  chain_of(p, s, y_dot, &c);
+  velocity_terms(p, &c, &f);
+  gravity_terms(p, &c, &f);
+  inertia_of(p, &c, &in);
+  if (factor_inertia(&in) != 0)
+    return -1;
+  double force[LP_LINKS_MAX + 1], w[LP_LINKS_MAX + 1] = {0};
   for (int i = 0; i <= K; i++)
-    acc[i] = f.grav[i] - f.h[i];
+    force[i] = f.grav[i] - f.h[i];
+  w[0] = p->r;
+  w[K] = 1;
+  double a[LP_LINKS_MAX + 1], b[LP_LINKS_MAX + 1]; /* M^-1 f, M^-1 w */
+  solve_free(&in, force, a);
+  solve_free(&in, w, b);
+  double wa = a[K] + p->r * a[0], wb = b[K] + p->r * b[0], tr, y_acc;
   if (stuck) {
-    acc[K] = 0;
+    tr = wa / wb;
+    y_acc = 0;
   } else {
     const double lam = p->lambda_string, g = p->g;
     double sigma = lp_wrap_angle(s[LP_THETA]);
     double H = p->M + lam * lp_massive_hanging_length(p, s[LP_THETA], c.l);
     double mu = lp_effective_mu(p, mode);
     double x = mu * sigma, e = exp(x);
-    double inertia = lam * p->r * sigma * lp_expm1_ratio(x); /* W */
-    A[K * n + K] += (H + inertia) / e;
-    acc[K] -= (H * g + lam * y_dot * y_dot * expm1(x) +
-               lam * p->r * g * lp_massive_wrap_weight(mu, sigma)) /
-              e;
+    double kappa = (H + lam * p->r * sigma * lp_expm1_ratio(x)) / e;
+    double sv = -(H * g + lam * y_dot * y_dot * expm1(x) +
+                  lam * p->r * g * lp_massive_wrap_weight(mu, sigma)) /
+                e;
+    /* y'' = w . u with u = a + s b - kappa b (w . (a + s b)) / (1 + kappa w . b) */
+    y_acc = (wa + sv * wb) / (1 + kappa * wb);
+    tr = kappa * y_acc - sv;
   }
-  if (dense_solve(A, n, acc) != 0)
-    return -1;
-  double pull = f.h[K] - f.grav[K];
-  for (int j = 0; j < n; j++)
-    pull += f.mass[K][j] * acc[j];
+  /* u = a - tr b in both modes (M u = f - T_r w) */
+  for (int q = 0; q < K; q++)
+    acc[q] = a[q] - tr * b[q];
+  acc[K] = y_acc;
   if (tension_light)
-    *tension_light = -pull;
+    *tension_light = tr;
   return 0;
 }
 
@@ -367,12 +453,13 @@ double lp_links_energy(const lp_reduced_params *p, lp_heavy_mode mode, const dou
   const double lam = p->lambda_string, g = p->g, r = p->r;
   double y_dot = mode == LP_HEAVY_STUCK || p->heavy_fixed ? 0.0 : s[LP_Y_DOT];
   free_chain c;
-  free_terms f;
-  free_terms_of(p, s, y_dot, &c, &f);
-  double rate[LP_LINKS_MAX + 1];
+  free_mass f;
+  chain_of(p, s, y_dot, &c);
+  mass_matrix(p, &c, &f);
+  double rate[LP_LINKS_MAX + 1]; /* in (phi, l): l' = y' - r phi_1' */
   for (int k = 0; k < K; k++)
     rate[k] = c.w[k];
-  rate[K] = y_dot;
+  rate[K] = c.l_dot;
   double kinetic = 0;
   for (int i = 0; i <= K; i++)
     for (int j = 0; j <= K; j++)
