@@ -44,7 +44,8 @@ typedef struct lp_reduced_config {
   double wound_free_length; /* m: free length at which the light bob counts as wound on */
   int heavy_fixed;          /* 1: the heavy bob is held (pendulum checks) */
   long max_steps;           /* integrator step budget per output interval */
-  int links;                /* preset links: K, the rigid links of the free string */
+  int links;                /* preset links: K, the rigid links of the free string; 0: by Ms / M */
+  double links_atol;        /* preset links: absolute tolerance of the links' angles and rates */
 } lp_reduced_config;
 
 typedef enum { LP_MB_QUICKSTEP, LP_MB_STEP } lp_mb_solver;
@@ -170,6 +171,10 @@ const lp_key_def *lp_key_at(size_t i);
 const lp_key_def *lp_key_find(const char *section, const char *name, size_t *index);
 /* 1 if some key lives in [section]. */
 int lp_key_section_known(const char *section);
+/* The preset a key belongs to (its name, as reduced.preset takes it), or NULL
+ * for a key every preset reads: such a key given with another preset is bad
+ * input, and lp sweep gives it to the --also-preset it belongs to. */
+const char *lp_key_owner_preset(const char *section, const char *name);
 
 #define LP_MAX_KEYS 96
 

@@ -50,7 +50,10 @@ static void defaults_common(lp_scenario *sc) {
   rc->sw = (lp_reduced_switches){-1, -1, -1, -1, -1, -1};
   rc->wound_free_length = 1e-3;
   rc->max_steps = 500000;
-  rc->links = 8; /* preset links: docs/reduced_links.md, "The default K" */
+  rc->links = 0; /* preset links: K by Ms / M, docs/reduced_links.md, "The default K" */
+  /* preset links: the links' angles and rates need not follow their fastest
+   * modes to 1e-8 for the drop to 1e-5 m (docs/reduced_links.md, "Cost") */
+  rc->links_atol = 1e-3;
   lp_multibody_config *mb = &sc->multibody;
   mb->segments = 250;
   mb->chain = LP_MB_CHAIN_BEADS;

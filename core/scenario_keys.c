@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char *const preset_names[] = {"paper-code", "paper",  "corrected",
+static const char *const preset_names[] = {"paper-code", "paper", "corrected",
                                            "massive",    "links", NULL};
 static const char *const method_names[] = {"cvode", "cvode-bdf", "arkode-dp", NULL};
 static const char *const omega_names[] = {"constant", "theta_dot", NULL};
@@ -101,7 +101,11 @@ static const lp_key_def keys[] = {
      "integrator step budget per output interval"},
     {"reduced", "links", LP_KEY_INT, OFF(reduced.links), NULL,
      "preset links: K, the free string's rigid links (nodes at (j / K)^2 of the free length), 1 "
-     "to 64"},
+     "to 64; 0: by the string's mass against the heavy bob's, 1 where Ms / M < 0.04 (the bend "
+     "moves the drop by under 0.4% there), else 8"},
+    {"reduced", "links_atol", LP_KEY_DOUBLE, OFF(reduced.links_atol), NULL,
+     "preset links: absolute tolerance of the links' angles (rad) and rates (rad/s), in place of "
+     "atol, which keeps the heavy bob's y and y_dot; 0: atol"},
     {"multibody", "segments", LP_KEY_INT, OFF(multibody.segments), NULL, "capsules in the string"},
     {"multibody", "chain", LP_KEY_ENUM, OFF(multibody.chain), mb_chain_names,
      "capsules (capsule bodies, ball joints) | beads (their mass at the joints, double-ball "
@@ -181,6 +185,15 @@ int lp_key_section_known(const char *section) {
 
 const char *lp_preset_name(lp_preset p) { return preset_names[p]; }
 const char *lp_method_name(lp_method m) { return method_names[m]; }
+
+const char *lp_key_owner_preset(const char *section, const char *name) {
+  static const char *const links_keys[] = {"links", "links_atol"};
+  if (strcmp(section, "reduced") == 0)
+    for (size_t i = 0; i < sizeof links_keys / sizeof links_keys[0]; i++)
+      if (strcmp(name, links_keys[i]) == 0)
+        return "links";
+  return NULL;
+}
 
 int lp_preset_parse(const char *name, lp_preset *out) {
   for (int i = 0; preset_names[i]; i++) {

@@ -4,6 +4,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
 typedef struct checker {
   lp_scenario_builder *b;
@@ -106,11 +107,19 @@ static int reduced_settings(checker *c) {
        rc->wound_free_length);
   RULE(rc->max_steps >= 1, "reduced", "max_steps", "max_steps must be >= 1 (got %ld)",
        rc->max_steps);
-  RULE(rc->links >= 1 && rc->links <= 64, "reduced", "links",
-       "links must be an integer from 1 to 64 (got %d)", rc->links);
-  RULE(rc->preset == LP_PRESET_LINKS || !key_given(c, "reduced", "links"), "reduced", "links",
-       "reduced.links is the links preset's; set reduced.preset = links (the preset is %s)",
-       lp_preset_name(rc->preset));
+  RULE(rc->links >= 0 && rc->links <= 64, "reduced", "links",
+       "links must be an integer from 1 to 64, or 0 for the default by Ms / M (got %d)", rc->links);
+  RULE(rc->links_atol >= 0 && rc->links_atol < 1, "reduced", "links_atol",
+       "links_atol must be in [0, 1) (got %g; 0: atol)", rc->links_atol);
+  for (size_t i = 0; i < lp_key_count(); i++) {
+    const lp_key_def *k = lp_key_at(i);
+    const char *owner = lp_key_owner_preset(k->section, k->name);
+    RULE(!owner || strcmp(owner, lp_preset_name(rc->preset)) == 0 ||
+             !key_given(c, k->section, k->name),
+         k->section, k->name,
+         "%s.%s is the %s preset's; set reduced.preset = %s (the preset is %s)", k->section,
+         k->name, owner, owner, lp_preset_name(rc->preset));
+  }
   RULE(c->b->for_multibody || rc->preset != LP_PRESET_LINKS || !sc->thick_wrap, "string",
        "thick_wrap", "the links preset has no thick wrap (one layer of radius rod.radius)");
   RULE(c->b->for_multibody || rc->preset != LP_PRESET_LINKS || !sc->air_drag, "air", "drag",

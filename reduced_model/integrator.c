@@ -40,6 +40,8 @@ int lp_integrator_start(lp_integrator *ig, lp_method method, const lp_integrator
 void lp_integrator_destroy(lp_integrator *ig) {
   if (ig->ops && ig->mem)
     ig->ops->free_mem(ig);
+  if (ig->atol_each)
+    N_VDestroy(ig->atol_each);
   if (ig->y)
     N_VDestroy(ig->y);
   if (ig->ctx)
@@ -55,13 +57,14 @@ static double scaled_rms(int n, const double *v, const double *scale) {
 }
 
 int lp_rk_initial_step(lp_ode_rhs rhs, void *user, int n, double t0, const double *y0,
-                       const double *f0, double rtol, double atol, int order, double *h) {
+                       const double *f0, double rtol, double atol, const double *atol_each,
+                       int order, double *h) {
   enum { MAXN = LP_RK_INITIAL_STEP_MAXN };
   double scale[MAXN] = {0}, y1[MAXN] = {0}, f1[MAXN] = {0}, df[MAXN] = {0};
   if (n < 1 || n > MAXN)
     return -1;
   for (int i = 0; i < n; i++)
-    scale[i] = atol + fabs(y0[i]) * rtol;
+    scale[i] = (atol_each ? atol_each[i] : atol) + fabs(y0[i]) * rtol;
   double d0 = scaled_rms(n, y0, scale), d1 = scaled_rms(n, f0, scale);
   double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
   for (int i = 0; i < n; i++)
@@ -76,6 +79,23 @@ int lp_rk_initial_step(lp_ode_rhs rhs, void *user, int n, double t0, const doubl
                                            : pow(0.01 / fmax(d1, d2), 1.0 / (order + 1));
   *h = fmin(100 * h0, h1);
   return 0;
+}
+
+int lp_integrator_set_tolerances(lp_integrator *ig, lp_ss_tolerances ss, lp_sv_tolerances sv) {
+  const lp_integrator_problem *pb = &ig->prob;
+  if (!pb->atol_each)
+    return ss(ig->mem, pb->rtol, pb->atol);
+  if (!ig->atol_each || N_VGetLength(ig->atol_each) != pb->n) {
+    if (ig->atol_each)
+      N_VDestroy(ig->atol_each);
+    ig->atol_each = N_VClone(ig->y);
+    if (!ig->atol_each)
+      return -1;
+  }
+  double *a = N_VGetArrayPointer(ig->atol_each);
+  for (int i = 0; i < pb->n; i++)
+    a[i] = pb->atol_each[i];
+  return sv(ig->mem, pb->rtol, ig->atol_each);
 }
 
 int lp_integrator_rhs(realtype t, N_Vector y, N_Vector dy, void *ud) {

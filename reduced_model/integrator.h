@@ -39,6 +39,7 @@ typedef struct lp_integrator_problem {
   const int *root_directions; /* +1 rising, -1 falling, 0 both */
   void *user;
   double rtol, atol;
+  const double *atol_each;        /* n absolute tolerances, one a state number; NULL: atol */
   long max_steps;                 /* per advance call */
   double t_stop;                  /* never step past this time (the end of the run) */
   const lp_integrator_sens *sens; /* NULL: no sensitivities */
@@ -48,6 +49,7 @@ typedef struct lp_integrator {
   lp_method method;
   SUNContext ctx;
   N_Vector y;
+  N_Vector atol_each; /* the problem's atol_each as a vector, made on first use */
   void *mem;
   SUNNonlinearSolver nls;
   SUNMatrix jac;
@@ -94,11 +96,18 @@ void lp_integrator_destroy(lp_integrator *ig);
 /* A starting step for an explicit Runge-Kutta pair whose error estimate is of
  * order `order`: the algorithm of Hairer, Norsett & Wanner (Solving ODEs I,
  * sec. II.4) that SciPy's solve_ivp and MATLAB's ode45 use, with the RMS norm
- * scaled by atol + rtol |y0|. f0 = rhs(t0, y0); one more rhs evaluation.
- * Returns rhs's status (non-zero: no estimate, *h untouched). */
+ * scaled by atol_i + rtol |y0_i| (atol_each[i], or atol where it is NULL).
+ * f0 = rhs(t0, y0); one more rhs evaluation. Returns rhs's status (non-zero:
+ * no estimate, *h untouched). */
 enum { LP_RK_INITIAL_STEP_MAXN = 130 }; /* the largest n it takes (preset links at 64 links) */
 int lp_rk_initial_step(lp_ode_rhs rhs, void *user, int n, double t0, const double *y0,
-                       const double *f0, double rtol, double atol, int order, double *h);
+                       const double *f0, double rtol, double atol, const double *atol_each,
+                       int order, double *h);
+/* The problem's tolerances set by one of SUNDIALS' pair of setters (a scalar
+ * atol, or one a state number). */
+typedef int (*lp_ss_tolerances)(void *mem, double rtol, double atol);
+typedef int (*lp_sv_tolerances)(void *mem, double rtol, N_Vector atol);
+int lp_integrator_set_tolerances(lp_integrator *ig, lp_ss_tolerances ss, lp_sv_tolerances sv);
 
 /* The callbacks both backends hand to SUNDIALS (CVODE's and ARKODE's function
  * types agree): user data is the lp_integrator. */

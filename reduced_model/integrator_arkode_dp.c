@@ -39,7 +39,7 @@ static int dp_start(lp_integrator *ig, double t0, const double *y0, lp_error *er
   } else {
     CHECK(ERKStepReInit(ig->mem, lp_integrator_rhs, t0, ig->y));
   }
-  CHECK(ERKStepSStolerances(ig->mem, pb->rtol, pb->atol));
+  CHECK(lp_integrator_set_tolerances(ig, ERKStepSStolerances, ERKStepSVtolerances));
   /* I controller (2) with its default parameters, exponent from the method's
    * order q = 5 rather than the embedding's (pq = 1). */
   CHECK(ERKStepSetAdaptivityMethod(ig->mem, 2, 1, 1, NULL));
@@ -53,7 +53,8 @@ static int dp_start(lp_integrator *ig, double t0, const double *y0, lp_error *er
   ig->rhs_outside = 0;
   if (pb->n <= LP_RK_INITIAL_STEP_MAXN && pb->rhs(t0, y0, f0, pb->user) == 0) {
     ig->rhs_outside = 2;
-    if (lp_rk_initial_step(pb->rhs, pb->user, pb->n, t0, y0, f0, pb->rtol, pb->atol, 4, &h0) != 0 ||
+    if (lp_rk_initial_step(pb->rhs, pb->user, pb->n, t0, y0, f0, pb->rtol, pb->atol, pb->atol_each,
+                           4, &h0) != 0 ||
         !isfinite(h0) || h0 <= 0)
       h0 = 0;
   }

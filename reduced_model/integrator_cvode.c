@@ -107,7 +107,7 @@ static int cvode_start(lp_integrator *ig, double t0, const double *y0, lp_error 
     CHECK(CVodeReInit(ig->mem, t0, ig->y));
   }
   ig->rhs_outside = 0;
-  CHECK(CVodeSStolerances(ig->mem, pb->rtol, pb->atol));
+  CHECK(lp_integrator_set_tolerances(ig, CVodeSStolerances, CVodeSVtolerances));
   CHECK(CVodeSetMaxNumSteps(ig->mem, pb->max_steps));
   CHECK(CVodeSetStopTime(ig->mem, pb->t_stop));
   if (pb->nroots > 0 && ig->nroots_set != pb->nroots) {

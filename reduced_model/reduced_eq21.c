@@ -182,5 +182,6 @@ const lp_reduced_variant lp_variant_eq21 = {
     eq21_hold_margins,
     lp_mode_from_rest,
     lp_reduced_light_bob4,
+    NULL,
     1,
 };

@@ -26,12 +26,27 @@
 #include "reduced_links.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "reduced_massive.h"
 
+int lp_links_default_count(double string_mass, double heavy_mass) {
+  return heavy_mass > 0 && string_mass < LP_LINKS_STRAIGHT_BELOW * heavy_mass ? 1 : 8;
+}
+
 void lp_links_params_from(const lp_scenario *sc, lp_reduced_params *p) {
   lp_massive_params_from(sc, p);
-  p->links = sc->reduced.links;
+  p->links = sc->reduced.links > 0
+                 ? sc->reduced.links
+                 : lp_links_default_count(p->lambda_string * p->string_length, p->M);
+  p->links_atol = sc->reduced.links_atol > 0 ? sc->reduced.links_atol : sc->reduced.atol;
+}
+
+void lp_links_abs_tolerances(const lp_reduced_params *p, double atol, double *each) {
+  const int K = p->links;
+  each[LP_Y] = each[LP_Y_DOT] = atol;
+  for (int k = 1; k <= K; k++)
+    each[lp_links_angle(K, k)] = each[lp_links_rate(K, k)] = p->links_atol;
 }
 
 int lp_links_state_size(const lp_reduced_params *p) { return 2 * (p->links + 1); }
@@ -329,8 +344,8 @@ static void solve_free(const free_inertia *f, const double *v, double *u) {
  * or (M + kappa w w^T) u = f + s w: by Sherman-Morrison from M^-1 f and M^-1 w.
  * While it is stuck y'' = w . u = 0, T_r the constraint's multiplier:
  * M u + T_r w = f. In both, u = M^-1 f - T_r M^-1 w. */
-static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
-                         double *acc, double *tension_light) {
+static int solve_accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
+                               double *acc, double *tension_light) {
   const int K = p->links;
   const int stuck = mode == LP_HEAVY_STUCK || p->heavy_fixed;
   const double y_dot = stuck ? 0.0 : s[LP_Y_DOT];
@@ -375,6 +390,39 @@ static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const d
   acc[K] = y_acc;
   if (tension_light)
     *tension_light = tr;
+  return 0;
+}
+
+/* accelerations with the run's memo of the last state solved (p->memo, when
+ * the run loop gives one): the root functions ask for the tension at the
+ * state the integrator has just evaluated the right-hand side at (Dormand-
+ * Prince's last stage is its step's end), and while the heavy bob is stuck
+ * the hold margins ask again. */
+static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
+                         double *acc, double *tension_light) {
+  lp_links_memo *memo = p->links_memo;
+  const int K = p->links, n = lp_links_state_size(p);
+  if (p->heavy_fixed)
+    mode = LP_HEAVY_STUCK;
+  if (memo && memo->valid && memo->mode == mode &&
+      memcmp(memo->state, s, (size_t)n * sizeof *s) == 0) {
+    memcpy(acc, memo->acc, (size_t)(K + 1) * sizeof *acc);
+    if (tension_light)
+      *tension_light = memo->tension_light;
+    return 0;
+  }
+  double tr;
+  if (solve_accelerations(p, mode, s, acc, &tr) != 0)
+    return -1;
+  if (tension_light)
+    *tension_light = tr;
+  if (memo) {
+    memo->valid = 1;
+    memo->mode = mode;
+    memcpy(memo->state, s, (size_t)n * sizeof *s);
+    memcpy(memo->acc, acc, (size_t)(K + 1) * sizeof *acc);
+    memo->tension_light = tr;
+  }
   return 0;
 }
 
@@ -541,5 +589,6 @@ const lp_reduced_variant lp_variant_links = {
     hold_margins,
     mode_from_rest,
     light_bob,
+    lp_links_abs_tolerances,
     0,
 };

@@ -26,8 +26,19 @@ static inline int lp_links_angle(int links, int k) {
 }
 static inline int lp_links_rate(int links, int k) { return k == 1 ? LP_THETA_DOT : links + 1 + k; }
 
-/* lp_massive_params_from, then K from reduced.links. */
+/* The default K (reduced.links = 0): 1, the straight free string of the
+ * massive preset, where the string is light against the heavy bob, Ms <
+ * LP_LINKS_STRAIGHT_BELOW M, else 8. On the massive-string map the links
+ * preset's own drop at K = 8 moves from K = 1's by a function of Ms / M alone,
+ * under 0.4% below it (docs/reduced_links.md, "The default K"). Masses in kg. */
+#define LP_LINKS_STRAIGHT_BELOW 0.04
+int lp_links_default_count(double string_mass, double heavy_mass);
+/* lp_massive_params_from, then K from reduced.links (0: the default) and the
+ * links' absolute tolerance from reduced.links_atol (0: reduced.atol). */
 void lp_links_params_from(const lp_scenario *sc, lp_reduced_params *p);
+/* The absolute tolerance of each state number: atol for the heavy bob's y and
+ * y_dot, links_atol for the links' angles and rates. */
+void lp_links_abs_tolerances(const lp_reduced_params *p, double atol, double *each);
 /* 2 (K + 1). */
 int lp_links_state_size(const lp_reduced_params *p);
 /* Released straight: every link at theta0 with the rate theta_dot0. */

@@ -189,5 +189,6 @@ const lp_reduced_variant lp_variant_massive = {
     hold_margins,
     mode_from_rest,
     lp_reduced_light_bob4,
+    NULL,
     1,
 };

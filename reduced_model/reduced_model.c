@@ -42,6 +42,7 @@ typedef struct run_context {
   const lp_scenario *sc;
   const lp_reduced_sens *sens;
   double sens_p[LP_SENS_MAX];
+  lp_links_memo links_memo; /* preset links: its last solve, for the root functions */
 } run_context;
 
 /* The run's parameters with the sensitivity parameters set to p. */
@@ -360,6 +361,7 @@ typedef struct run {
   lp_integrator_problem prob;
   int n; /* the variant's state size */
   double t, s[LP_REDUCED_MAXSTATE];
+  double atol_each[LP_REDUCED_MAXSTATE]; /* the variant's, where it has its own */
   long steps_total, rhs_total;
   int finished;
 } run;
@@ -389,6 +391,10 @@ static int run_setup(run *r) {
   run_context *c = &r->c;
   c->v = lp_reduced_variant_of(sc->reduced.preset);
   c->v->params_from(sc, &c->p);
+  if (c->v == &lp_variant_links) {
+    c->links_memo.valid = 0;
+    c->p.links_memo = &c->links_memo;
+  }
   c->wound_length = sc->reduced.wound_free_length;
   c->sc = sc;
   if (c->p.thick_wrap)
@@ -418,6 +424,10 @@ static int run_setup(run *r) {
   snprintf(sum->variant, sizeof sum->variant, "%s, %s%s", lp_preset_name(sc->reduced.preset),
            lp_method_name(r->method), sens ? " with forward sensitivities" : "");
   sum->t_end = sc->t_end;
+  if (c->v == &lp_variant_links) { /* the K it ran at (reduced.links = 0: by Ms / M) */
+    lp_summary_add(sum, "links", p->links, "");
+    lp_summary_add(sum, "links_atol", p->links_atol, "rad, rad/s");
+  }
 
   c->v->release_state(sc, p, r->s);
   if (p->heavy_fixed)
@@ -455,6 +465,8 @@ static int run_start(run *r) {
   int fail = fit_workspace(r->ws, r->n, r->err);
   if (fail != LP_OK)
     return fail;
+  if (r->c.v->abs_tolerances)
+    r->c.v->abs_tolerances(&r->c.p, sc->reduced.atol, r->atol_each);
   r->prob = (lp_integrator_problem){r->n,
                                     rhs,
                                     roots,
@@ -463,6 +475,7 @@ static int run_start(run *r) {
                                     &r->c,
                                     sc->reduced.rtol,
                                     sc->reduced.atol,
+                                    r->c.v->abs_tolerances ? r->atol_each : NULL,
                                     sc->reduced.max_steps,
                                     sc->t_end,
                                     r->c.sens ? &r->ss.is : NULL};

@@ -39,6 +39,9 @@ void lp_reduced_params_from(const lp_scenario *sc, lp_reduced_params *p) {
   p->wound0 =
       sc->thick_wrap ? lp_wrap_wound_length(p->r, p->r_string, lp_wrap_angle(p->theta0)) : 0.0;
   p->layer = -1;
+  p->links = 0;
+  p->links_atol = 0;
+  p->links_memo = NULL; /* the run loop gives preset links one */
 }
 
 double lp_wrap_angle(double theta) { return M_PI + theta; }

@@ -55,9 +55,23 @@ typedef struct lp_reduced_params {
   double string_length; /* S, total, m */
   double lambda_string; /* string mass / S, kg/m: the string's mass as the chain spreads it */
   int links;            /* preset links: K, the free string's links (0 for the others) */
+  double links_atol;    /* preset links: the links' angles' and rates' absolute tolerance */
+  struct lp_links_memo *links_memo; /* preset links: the run's last solve (NULL: none) */
 } lp_reduced_params;
 
 void lp_reduced_params_from(const lp_scenario *sc, lp_reduced_params *p);
+
+/* Preset links: the last state its equations were solved at, and the
+ * solution (reduced_links.c), so that the run's root functions do not solve
+ * again at the state the integrator has just evaluated. The run loop owns one
+ * a run; mutable through the parameters' pointer. */
+typedef struct lp_links_memo {
+  int valid;
+  lp_heavy_mode mode;
+  double state[LP_REDUCED_MAXSTATE];
+  double acc[LP_REDUCED_MAXSTATE / 2];
+  double tension_light;
+} lp_links_memo;
 
 /* sigma = pi + theta (eq. 20). */
 double lp_wrap_angle(double theta);

@@ -47,6 +47,9 @@ typedef struct lp_reduced_variant {
    * string from the tangent point. */
   void (*light_bob)(const lp_reduced_params *p, const double *s, double l, double *x, double *y,
                     double *theta, double *theta_dot);
+  /* Each state number's absolute tolerance, given the scenario's atol; NULL:
+   * atol for every one. */
+  void (*abs_tolerances)(const lp_reduced_params *p, double atol, double *each);
   /* 1: CVODES' forward sensitivities of the run hold (the jump conditions of
    * reduced_model.h are written for the four-number state). */
   int has_sensitivities;

@@ -81,7 +81,7 @@ int main(int argc, char **argv) {
     rc = rc ? rc
             : lp_rk_initial_step(problems[k - 1].rhs, problems[k - 1].user, problems[k - 1].n, 0,
                                  problems[k - 1].y0, f0, lp_traj_at(&fx, r, 1),
-                                 lp_traj_at(&fx, r, 2), (int)lp_traj_at(&fx, r, 3), &h);
+                                 lp_traj_at(&fx, r, 2), NULL, (int)lp_traj_at(&fx, r, 3), &h);
     EXPECT(rc == 0, "row %zu: rhs failed", r + 1);
     char what[96];
     snprintf(what, sizeof what, "problem %d rtol %g atol %g: h0 [s]", k, lp_traj_at(&fx, r, 1),

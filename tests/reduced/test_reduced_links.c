@@ -53,7 +53,8 @@ static void massive_at_one_link(void) {
   for (int k = 0; k < 2; k++) {
     lp_scenario a, b;
     test_scenario(&a, LP_BASE_EXPERIMENT, 2, "reduced.preset=massive", strings[k]);
-    test_scenario(&b, LP_BASE_EXPERIMENT, 3, "reduced.preset=links", "reduced.links=1", strings[k]);
+    test_scenario(&b, LP_BASE_EXPERIMENT, 4, "reduced.preset=links", "reduced.links=1",
+                  "reduced.links_atol=0", strings[k]);
     lp_traj ta, tb;
     lp_run_summary sa, sb;
     if (run(&a, &ta, &sa) || run(&b, &tb, &sb)) {
@@ -102,9 +103,9 @@ static void energy(const char *mu, int conserved) {
   lp_scenario sc;
   char mus[64];
   snprintf(mus, sizeof mus, "rod.mu_static=%s", mu + 7);
-  test_scenario(&sc, LP_BASE_EXPERIMENT, 9, "reduced.preset=links", "reduced.links=8",
+  test_scenario(&sc, LP_BASE_EXPERIMENT, 10, "reduced.preset=links", "reduced.links=8",
                 "bobs.M=0.02", "string.mass=0.01", mu, mus, "run.t_end=0.3", "reduced.rtol=1e-10",
-                "reduced.atol=1e-12");
+                "reduced.atol=1e-12", "reduced.links_atol=0");
   lp_reduced_params p;
   lp_links_params_from(&sc, &p);
   energy_watch w = {&p, 0, 0, 0, 0, 0};
@@ -140,10 +141,11 @@ static void energy(const char *mu, int conserved) {
 
 static void rope(void) {
   lp_scenario sc;
-  test_scenario(&sc, LP_BASE_EXPERIMENT, 14, "reduced.preset=links", "reduced.links=4",
+  test_scenario(&sc, LP_BASE_EXPERIMENT, 15, "reduced.preset=links", "reduced.links=4",
                 "release.theta0=0", "release.free_length=0.4", "run.output_dt=0.002",
-                "reduced.rtol=1e-10", "reduced.atol=1e-12", "bobs.m=0", "bobs.M=0", "rod.mu=0",
-                "rod.mu_static=0", "string.mass=0.02", "run.t_end=0.3", "reduced.method=cvode");
+                "reduced.rtol=1e-10", "reduced.atol=1e-12", "reduced.links_atol=0", "bobs.m=0",
+                "bobs.M=0", "rod.mu=0", "rod.mu_static=0", "string.mass=0.02", "run.t_end=0.3",
+                "reduced.method=cvode");
   lp_traj tr;
   lp_run_summary sum;
   if (run(&sc, &tr, &sum)) {
