@@ -197,16 +197,19 @@ CASES = [
          "multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1 --set multibody.auto_substep=false "
          "--out t.csv", absent="t.csv"),
     # The links preset's bad input: exit 2 naming the file or argument and the key.
-    case("input.links_zero", 2,
-         r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 0\)",
-         "reduced --preset links --set reduced.links=0 --out t.csv", absent="t.csv"),
+    case("input.links_negative", 2,
+         r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64, or 0 for the "
+         r"default by Ms / M \(got -1\)",
+         "reduced --preset links --set reduced.links=-1 --out t.csv", absent="t.csv"),
     case("input.links_too_many", 2,
-         r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 1000000\)",
+         r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64, or 0 for the "
+         r"default by Ms / M \(got 1000000\)",
          "reduced --preset links --set reduced.links=1000000 --out t.csv", absent="t.csv"),
     case("input.links_not_a_count", 2, r"--set reduced.links \(argument 5\): '8.5' is not an integer",
          "reduced --preset links --set reduced.links=8.5 --out t.csv", absent="t.csv"),
     bad_ini("input.links_file_line",
-            r"s.ini:3: \[reduced\] links: links must be an integer from 1 to 64 \(got -3\)",
+            r"s.ini:3: \[reduced\] links: links must be an integer from 1 to 64, or 0 for the "
+            r"default by Ms / M \(got -3\)",
             "[reduced]\npreset = links\nlinks = -3\n"),
     case("input.links_needs_preset", 2,
          r"--set reduced.links \(argument 5\): reduced.links is the links preset's; set "
@@ -219,6 +222,45 @@ CASES = [
          "sensitivity --preset links --keys rod.mu"),
     case("input.links_runs", 0, r"reduced \(links, arkode-dp\)",
          "reduced --preset links --set reduced.links=3 --set run.t_end=0.05 --out t.csv"),
+    # The default K by Ms / M (reduced.links = 0): the report's string (Ms / M =
+    # 0.013) runs straight, K = 1; a string half the heavy bob's mass, K = 8.
+    case("input.links_default_straight", 0, r"^links +1 *$",
+         "reduced --preset links --set run.t_end=0.05"),
+    case("input.links_default_bent", 0, r"^links +8 *$",
+         "reduced --preset links --set string.mass=0.0154 --set run.t_end=0.05"),
+    case("input.links_atol_negative", 2,
+         r"--set reduced.links_atol \(argument 5\): links_atol must be in \[0, 1\) \(got -1; 0: atol\)",
+         "reduced --preset links --set reduced.links_atol=-1 --out t.csv", absent="t.csv"),
+    bad_ini("input.links_atol_file_line",
+            r"s.ini:3: \[reduced\] links_atol: '1e-3rad' is not a number",
+            "[reduced]\npreset = links\nlinks_atol = 1e-3rad\n"),
+    case("input.links_atol_needs_preset", 2,
+         r"--set reduced.links_atol \(argument 5\): reduced.links_atol is the links preset's; set "
+         r"reduced.preset = links \(the preset is massive\)",
+         "reduced --preset massive --set reduced.links_atol=1e-4 --out t.csv", absent="t.csv"),
+    # --also-preset repeated: each preset's columns in the order given; a --set
+    # of a key one preset owns goes to that preset's runs alone.
+    case("sweep.also_presets_columns", 0,
+         "reduced_message,massive_status,.*,massive_message,links_status,links_final_drop",
+         ["sh", "-c", "{lp} sweep --preset corrected --also-preset massive --also-preset links "
+          "--vary string.mass_ratio=0.1,3 --set run.t_end=0.05 --out s.csv >/dev/null && head -1 s.csv"]),
+    case("sweep.also_presets_comma", 0, "massive_message,links_status",
+         ["sh", "-c", "{lp} sweep --also-preset massive,links --vary string.mass_ratio=0.1 "
+          "--set run.t_end=0.05 --out s.csv >/dev/null && head -1 s.csv"]),
+    case("sweep.also_preset_twice", 2, "--also-preset links: given twice",
+         "sweep --also-preset links --also-preset links --vary rod.mu=0.1 --out s.csv", absent="s.csv"),
+    case("sweep.also_preset_key_routed", 0, "1 point .* 0 failed",
+         "sweep --preset corrected --also-preset links --set reduced.links=2 --vary bobs.mass_ratio=5 "
+         "--set run.t_end=0.05 --out s.csv"),
+    case("sweep.also_preset_key_checked", 2,
+         r"--set reduced.links \(argument [0-9]+\): links must be an integer from 1 to 64",
+         "sweep --preset corrected --also-preset links --set reduced.links=100 --vary bobs.mass_ratio=5 "
+         "--out s.csv", absent="s.csv"),
+    case("sweep.also_preset_key_no_run", 2,
+         r"--set reduced.links \(argument [0-9]+\): reduced.links is the links preset's; set "
+         r"reduced.preset = links \(the preset is corrected\)",
+         "sweep --preset corrected --also-preset massive --set reduced.links=4 --vary bobs.mass_ratio=5 "
+         "--out s.csv", absent="s.csv"),
 ]
 
 
