@@ -9,37 +9,86 @@
 #include "commands.h"
 #include "sweep.h"
 
+/* The preset a --set's key belongs to (lp_key_owner_preset), or NULL. */
+static const char *set_owner(const char *assignment) {
+  char section[64], name[64];
+  const char *dot = strchr(assignment, '.'), *eq = strchr(assignment, '=');
+  if (!dot || !eq || dot > eq || dot - assignment >= (long)sizeof section ||
+      eq - dot - 1 >= (long)sizeof name)
+    return NULL;
+  snprintf(section, sizeof section, "%.*s", (int)(dot - assignment), assignment);
+  snprintf(name, sizeof name, "%.*s", (int)(eq - dot - 1), dot + 1);
+  return lp_key_owner_preset(section, name);
+}
+
+static int among_also(const lp_sweep *sw, const char *preset) {
+  for (size_t a = 0; a < sw->nalso; a++)
+    if (strcmp(sw->also_name[a], preset) == 0)
+      return 1;
+  return 0;
+}
+
+/* The request of one run: every --set but those of keys that belong to
+ * another preset's runs. run_preset NULL: the main run before its preset is
+ * known (no preset's keys at all); main: the main run, which also keeps a
+ * preset's key that no run of that preset would take, for its rules to refuse
+ * (exit 2 naming the argument). */
+static void request_for(const lp_scenario_request *all, const lp_sweep *sw, const char *run_preset,
+                        int main, lp_scenario_request *out) {
+  *out = *all;
+  out->nsets = 0;
+  for (int k = 0; k < all->nsets; k++) {
+    const char *owner = set_owner(all->sets[k]);
+    int keep = !owner || (run_preset && strcmp(owner, run_preset) == 0) ||
+               (run_preset && main && !among_also(sw, owner));
+    if (keep) {
+      out->sets[out->nsets] = all->sets[k];
+      out->set_position[out->nsets++] = all->set_position[k];
+    }
+  }
+}
+
 /* The base scenario (built and checked once, then copied for each point),
- * and that of --also-preset: the same base, file and --set, the other preset. */
+ * and those of the --also-presets: the same base, file and --set, each other
+ * preset. A --set of a key that belongs to one preset (reduced.links: links)
+ * goes to the runs of that preset alone, the main one's or an
+ * --also-preset's, so that `--preset corrected --also-preset links --set
+ * reduced.links=16` sets the links runs' K. */
 static int build_bases(lp_cli_sweep_job *o, lp_error *err) {
   lp_sweep *sw = &o->sw;
+  if (o->also && lp_sweep_add_also(sw, o->also, err) != LP_OK)
+    return err->code;
   lp_scenario check;
   char desc[512];
   lp_base base = sw->models & LP_SWEEP_MULTIBODY ? LP_BASE_EXPERIMENT : LP_BASE_SCRIPT;
   o->req.runs_multibody = (sw->models & LP_SWEEP_MULTIBODY) != 0;
-  if (lp_scenario_build(&o->req, base, &check, desc, sizeof desc, err) != LP_OK)
-    return err->code;
-  lp_builder_init(&sw->base, LP_BASE_SCRIPT);
-  sw->base.sc = check;
-  sw->base.for_multibody = o->req.runs_multibody;
-  if (o->also) {
-    sw->also = 1;
-    snprintf(sw->also_name, sizeof sw->also_name, "%s", o->also);
-    lp_scenario_request *also_req = malloc(sizeof *also_req);
-    if (!also_req)
-      return lp_fail(err, LP_BAD_INPUT, "out of memory");
-    *also_req = o->req;
-    also_req->preset = sw->also_name;
-    also_req->runs_multibody = 0;
-    lp_scenario also_check;
-    int rc = lp_scenario_build(also_req, base, &also_check, desc, sizeof desc, err);
-    free(also_req);
-    if (rc != LP_OK)
-      return rc;
-    lp_builder_init(&sw->also_base, LP_BASE_SCRIPT);
-    sw->also_base.sc = also_check;
+  lp_scenario_request *req = malloc(sizeof *req);
+  if (!req)
+    return lp_fail(err, LP_BAD_INPUT, "out of memory");
+  request_for(&o->req, sw, NULL, 1, req); /* the main run's preset, from everything else */
+  int rc = lp_scenario_build(req, base, &check, desc, sizeof desc, err);
+  if (rc == LP_OK) {
+    request_for(&o->req, sw, lp_preset_name(check.reduced.preset), 1, req);
+    rc = lp_scenario_build(req, base, &check, desc, sizeof desc, err);
   }
-  return LP_OK;
+  if (rc == LP_OK) {
+    lp_builder_init(&sw->base, LP_BASE_SCRIPT);
+    sw->base.sc = check;
+    sw->base.for_multibody = o->req.runs_multibody;
+  }
+  for (size_t a = 0; a < sw->nalso && rc == LP_OK; a++) {
+    request_for(&o->req, sw, sw->also_name[a], 0, req);
+    req->preset = sw->also_name[a];
+    req->runs_multibody = 0;
+    lp_scenario also_check;
+    rc = lp_scenario_build(req, base, &also_check, desc, sizeof desc, err);
+    if (rc == LP_OK) {
+      lp_builder_init(&sw->also_base[a], LP_BASE_SCRIPT);
+      sw->also_base[a].sc = also_check;
+    }
+  }
+  free(req);
+  return rc;
 }
 
 int lp_cli_sweep_run(lp_cli_sweep_job *o, lp_error *err) {

@@ -262,11 +262,7 @@ static int parse_shard(void *opts, const char *v, lp_error *err) {
 }
 
 static int parse_also(void *opts, const char *v, lp_error *err) {
-  lp_preset ap;
-  if (lp_preset_parse(v, &ap) != 0)
-    return lp_fail(err, LP_BAD_INPUT, "--also-preset '%s': not a preset", v);
-  ((sweep_opts *)opts)->job.also = v;
-  return LP_OK;
+  return lp_sweep_add_also(&((sweep_opts *)opts)->job.sw, v, err);
 }
 
 static const lp_opt sweep_options[] = {
@@ -291,9 +287,11 @@ static const lp_opt sweep_options[] = {
      .choices = lp_cli_model_sets},
     {.name = "--also-preset",
      .kind = LP_OPT_CALL,
-     .value = "PRESET",
+     .value = "PRESET[,PRESET]",
      .help = "run the reduced model again at every point with this preset, in columns "
-             "prefixed PRESET_",
+             "prefixed PRESET_, each with its divergence from the same chain run; a --set of a "
+             "key that belongs to one preset (reduced.links, reduced.links_atol: links) goes "
+             "to that preset's runs only",
      .call = parse_also},
     {.name = "--threads",
      .kind = LP_OPT_COUNT,

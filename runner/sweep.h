@@ -10,6 +10,7 @@
 #include "run_model.h"
 
 #define LP_SWEEP_MAX_AXES 8
+#define LP_SWEEP_MAX_ALSO 4 /* the presets besides the main one */
 
 enum { LP_SWEEP_REDUCED = 1, LP_SWEEP_MULTIBODY = 2, LP_SWEEP_BOTH = 3 };
 
@@ -52,13 +53,19 @@ typedef struct lp_sweep {
   lp_tolerances tol;
   size_t ncols;
   char **header;
-  /* --also-preset P: the reduced model run again at every point with preset P
-   * (its base built like base's), in columns prefixed "P_", with its
-   * divergence from the chain too under --model both. */
-  int also;
-  char also_name[32];
-  lp_scenario_builder also_base;
+  /* --also-preset P (repeatable): the reduced model run again at every point
+   * with each preset P (its base built like base's), in columns prefixed
+   * "P_" in the order given, each with its divergence from the same chain run
+   * under --model both. */
+  size_t nalso;
+  char also_name[LP_SWEEP_MAX_ALSO][32];
+  lp_scenario_builder also_base[LP_SWEEP_MAX_ALSO];
 } lp_sweep;
+
+/* --also-preset: one preset, or several comma-separated, appended in order;
+ * code 2 for a name that is not a preset, one given twice, or more than
+ * LP_SWEEP_MAX_ALSO. */
+int lp_sweep_add_also(lp_sweep *sw, const char *presets, lp_error *err);
 
 /* "key=start:stop:count", "key=start:stop:count:log" or "key=v1,v2,...". */
 int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err);

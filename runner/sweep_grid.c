@@ -101,6 +101,23 @@ int lp_sweep_add_axis(lp_sweep *sw, const char *spec, lp_error *err) {
   return LP_OK;
 }
 
+int lp_sweep_add_also(lp_sweep *sw, const char *presets, lp_error *err) {
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", presets);
+  for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    lp_preset preset;
+    if (lp_preset_parse(tok, &preset) != 0)
+      return lp_fail(err, LP_BAD_INPUT, "--also-preset '%s': not a preset", tok);
+    for (size_t a = 0; a < sw->nalso; a++)
+      if (strcmp(sw->also_name[a], tok) == 0)
+        return lp_fail(err, LP_BAD_INPUT, "--also-preset %s: given twice", tok);
+    if (sw->nalso >= LP_SWEEP_MAX_ALSO)
+      return lp_fail(err, LP_BAD_INPUT, "--also-preset: at most %d presets", LP_SWEEP_MAX_ALSO);
+    snprintf(sw->also_name[sw->nalso++], sizeof sw->also_name[0], "%s", tok);
+  }
+  return LP_OK;
+}
+
 int lp_sweep_add_random(lp_sweep *sw, const char *spec, lp_error *err) {
   if (sw->nrandom >= LP_SWEEP_MAX_RANDOM)
     return lp_fail(err, LP_BAD_INPUT, "--uncertain: at most %d keys", LP_SWEEP_MAX_RANDOM);
@@ -193,8 +210,7 @@ int lp_sweep_prepare(lp_sweep *sw, lp_error *err) {
   size_t nmodels = sw->models == LP_SWEEP_BOTH ? 2 : 1;
   size_t nsample = sw->nrandom ? 1 + sw->nrandom : 0;
   sw->ncols = 2 + sw->naxes + nsample + nmodels * NFIG + (sw->models == LP_SWEEP_BOTH ? NDIV : 0);
-  if (sw->also)
-    sw->ncols += NFIG + (sw->models == LP_SWEEP_BOTH ? NDIV : 0);
+  sw->ncols += sw->nalso * (NFIG + (sw->models == LP_SWEEP_BOTH ? NDIV : 0));
   sw->header = calloc(sw->ncols, sizeof *sw->header);
   size_t c = 0;
   sw->header[c++] = text("point");
@@ -215,12 +231,12 @@ int lp_sweep_prepare(lp_sweep *sw, lp_error *err) {
   if (sw->models == LP_SWEEP_BOTH)
     for (size_t f = 0; f < NDIV; f++)
       sw->header[c++] = text("%s", divergence_names[f]);
-  if (sw->also) {
+  for (size_t a = 0; a < sw->nalso; a++) {
     for (size_t f = 0; f < NFIG; f++)
-      sw->header[c++] = text("%s_%s", sw->also_name, figure_names[f]);
+      sw->header[c++] = text("%s_%s", sw->also_name[a], figure_names[f]);
     if (sw->models == LP_SWEEP_BOTH)
       for (size_t f = 0; f < NDIV; f++)
-        sw->header[c++] = text("%s_%s", sw->also_name, divergence_names[f]);
+        sw->header[c++] = text("%s_%s", sw->also_name[a], divergence_names[f]);
   }
   return LP_OK;
 }
@@ -387,13 +403,13 @@ int lp_sweep_point(const lp_sweep *sw, size_t i, lp_reduced_workspace *ws, char 
     divergence_cells(cells + c, sw, &tr[0], &sum[0], rc[0], &tr[1], &sum[1], rc[1]);
     c += NDIV;
   }
-  if (sw->also) {
+  for (size_t a = 0; a < sw->nalso; a++) {
     lp_traj ta = {0};
     lp_run_summary sa;
     lp_error e;
     lp_error_clear(&e);
     lp_scenario sca;
-    int ra = point_scenario(sw, &sw->also_base, i, &sca, &e);
+    int ra = point_scenario(sw, &sw->also_base[a], i, &sca, &e);
     if (ra == LP_OK)
       ra = lp_run_model(LP_MODEL_REDUCED, ws, &sca, both ? &ta : NULL, &sa, &e);
     else
@@ -401,8 +417,10 @@ int lp_sweep_point(const lp_sweep *sw, size_t i, lp_reduced_workspace *ws, char 
     failed |= ra != LP_OK;
     model_cells(cells + c, &sa, ra, &e);
     c += NFIG;
-    if (both)
+    if (both) {
       divergence_cells(cells + c, sw, &ta, &sa, ra, &tr[1], &sum[1], rc[1]);
+      c += NDIV;
+    }
     lp_traj_free(&ta);
   }
   lp_traj_free(&tr[0]);
