@@ -1,15 +1,22 @@
 /* lp study massive-string: string mass from 0.01 m to 10 m (log) crossed
  * with M/m: where the report's rod-like string treatment (Ms/3 inertia, Ms/2
- * torque; preset corrected) and the massive preset part from the multibody
- * chain, and the no-light-bob limit the report claims its model covers. */
+ * torque; preset corrected), the massive preset (a straight heavy string) and
+ * the links preset (a free string that bends) part from the multibody chain,
+ * with the chain's convergence in N checked where links misses its bound,
+ * points off the map, and the no-light-bob limit the report claims its model
+ * covers. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include <stdlib.h>
+
 #include "atomic_file.h"
 #include "compare.h"
 #include "plot.h"
+#include "reduced_links.h"
 #include "study.h"
+#include "sweep.h"
 
 /* One run of the no-light-bob limit: the experiment with the string's own
  * mass, bob masses and t_end as given, then the user's --set. */
@@ -167,8 +174,9 @@ static void cell_maps(const lp_csv_table *t, const double *xs, size_t nx, const 
   }
 }
 
+/* marks: NULL, or per cell a note after its value ("*": the chain not converged in N). */
 static void cell_table(FILE *md, const char *title, const double *xs, size_t nx, const double *ys,
-                       size_t ny, const cell_map *c) {
+                       size_t ny, const cell_map *c, const char *const *marks) {
   fprintf(md, "%s\n\n| M/m \\ Ms/m |", title);
   for (size_t i = 0; i < nx; i++)
     fprintf(md, " %.3g |", pow(10, xs[i]));
@@ -180,7 +188,8 @@ static void cell_table(FILE *md, const char *title, const double *xs, size_t nx,
     fprintf(md, "| %.0f |", ys[j]);
     for (size_t i = 0; i < nx; i++) {
       if (isfinite(c->v[j * nx + i]))
-        fprintf(md, " %+.1f%% (%.0f) |", c->v[j * nx + i], 1e3 * c->rms[j * nx + i]);
+        fprintf(md, " %+.1f%% (%.0f)%s |", c->v[j * nx + i], 1e3 * c->rms[j * nx + i],
+                marks && marks[j * nx + i] ? marks[j * nx + i] : "");
       else
         fprintf(md, " failed |");
     }
@@ -202,113 +211,437 @@ static void first_above(FILE *md, const double *xs, size_t nx, const double *ys,
   }
 }
 
+/* The links preset's bound on the map and off it: its drop within 3% of the
+ * chain's (issue 22). The chain counts as converged in N at a point when its
+ * drop moves by at most CHAIN_CONVERGED % from N to 2 N segments. */
+#define LINKS_BOUND 3.0
+#define CHAIN_CONVERGED 1.0
+
+/* The map's grid: the axes' values as the sweep made them (exact), and their
+ * log10 / plain values as the maps index them. */
+typedef struct grid {
+  double x[16], y[16]; /* Ms/m, M/m */
+  double xs[16], ys[16];
+  size_t nx, ny;
+} grid;
+
+static const char *const map_vary[] = {"string.mass_ratio=0.01:10:7:log",
+                                       "bobs.mass_ratio=5,10,20,40"};
+
+static int grid_of(grid *g, lp_error *err) {
+  lp_sweep *sw = calloc(1, sizeof *sw);
+  if (!sw)
+    return lp_fail(err, LP_BAD_INPUT, "out of memory");
+  int rc = lp_sweep_add_axis(sw, map_vary[0], err);
+  if (rc == LP_OK)
+    rc = lp_sweep_add_axis(sw, map_vary[1], err);
+  if (rc == LP_OK) {
+    g->nx = sw->axes[0].n < 16 ? sw->axes[0].n : 16;
+    g->ny = sw->axes[1].n < 16 ? sw->axes[1].n : 16;
+    for (size_t i = 0; i < g->nx; i++)
+      g->xs[i] = log10(g->x[i] = sw->axes[0].values[i]);
+    for (size_t j = 0; j < g->ny; j++)
+      g->ys[j] = g->y[j] = sw->axes[1].values[j];
+  }
+  lp_sweep_free(sw);
+  free(sw);
+  return rc;
+}
+
+/* The study's options with the chain at `segments`, after the user's --set
+ * (malloc'd, the assignment's text with them; NULL when out of memory or the
+ * request is full). */
+typedef struct chain_opts {
+  study_opts o;
+  char set[64];
+} chain_opts;
+
+static chain_opts *with_segments(const study_opts *o, int segments, lp_error *err) {
+  chain_opts *c = malloc(sizeof *c);
+  if (!c) {
+    lp_fail(err, LP_BAD_INPUT, "out of memory");
+    return NULL;
+  }
+  c->o = *o;
+  snprintf(c->set, sizeof c->set, "multibody.segments=%d", segments);
+  if (lp_scenario_request_add_set(&c->o.req, c->set, 0, err) != LP_OK) {
+    free(c);
+    return NULL;
+  }
+  return c;
+}
+
+/* The chain at twice the study's N on the smallest grid that covers every
+ * point where links misses its bound against the chain at N, or a run failed
+ * (miss[j * nx + i]); its drops into conv[] (NaN where not run or failed).
+ * The sweep is the study's own, so --resume resumes it. */
+static int chain_convergence(const study_opts *o, const grid *g, const int *miss, int segments,
+                             double *conv, lp_error *err) {
+  size_t n = g->nx * g->ny;
+  for (size_t k = 0; k < n; k++)
+    conv[k] = NAN;
+  char xs[512] = "string.mass_ratio=", ys[512] = "bobs.mass_ratio=";
+  int any = 0;
+  for (size_t i = 0; i < g->nx; i++)
+    for (size_t j = 0; j < g->ny; j++)
+      if (miss[j * g->nx + i]) {
+        snprintf(xs + strlen(xs), sizeof xs - strlen(xs), "%s%.17g", any & 1 ? "," : "", g->x[i]);
+        any |= 1;
+        break;
+      }
+  for (size_t j = 0; j < g->ny; j++)
+    for (size_t i = 0; i < g->nx; i++)
+      if (miss[j * g->nx + i]) {
+        snprintf(ys + strlen(ys), sizeof ys - strlen(ys), "%s%.17g", any & 2 ? "," : "", g->y[j]);
+        any |= 2;
+        break;
+      }
+  if (!any)
+    return LP_OK;
+  chain_opts *twice = with_segments(o, 2 * segments, err);
+  if (!twice)
+    return err->code;
+  char csv[4200];
+  const char *vary[2] = {xs, ys};
+  int rc =
+      lp_study_sweep(&twice->o, lp_path_join(csv, sizeof csv, o->out_dir, "chain_convergence.csv"),
+                     "corrected", LP_SWEEP_MULTIBODY, NULL, vary, 2, err);
+  free(twice);
+  lp_csv_table t;
+  if (rc == LP_OK && lp_csv_table_read(&t, csv, 0, err) == LP_OK) {
+    for (size_t r = 0; r < t.nrows; r++) {
+      double x = lp_study_number(&t, r, "string.mass_ratio"),
+             y = lp_study_number(&t, r, "bobs.mass_ratio");
+      for (size_t i = 0; i < g->nx; i++)
+        for (size_t j = 0; j < g->ny; j++)
+          if (fabs(log10(x) - g->xs[i]) < 1e-9 && fabs(y - g->ys[j]) < 1e-9 &&
+              strcmp(lp_study_text(&t, r, "multibody_status"), "failed") != 0)
+            conv[j * g->nx + i] = lp_study_model_drop(&t, r, "multibody");
+    }
+    lp_csv_table_free(&t);
+  }
+  return rc == LP_OK ? err->code : rc;
+}
+
+static double pct(double a, double b) { return 100 * (a - b) / b; }
+
+/* The links preset on the map: its table (a * where the chain is not
+ * converged in N), the convergence check's table and the bound's summary. */
+static void links_section(FILE *md, const lp_csv_table *t, const grid *g, const cell_map *lk,
+                          const double *conv, int segments) {
+  const size_t nx = g->nx, ny = g->ny;
+  const char *marks[256] = {0};
+  double chain[256], links[256];
+  for (size_t k = 0; k < 256; k++)
+    chain[k] = links[k] = NAN;
+  for (size_t r = 0; r < t->nrows; r++)
+    for (size_t i = 0; i < nx; i++)
+      for (size_t j = 0; j < ny; j++)
+        if (fabs(log10(lp_study_number(t, r, "string.mass_ratio")) - g->xs[i]) < 1e-9 &&
+            fabs(lp_study_number(t, r, "bobs.mass_ratio") - g->ys[j]) < 1e-9) {
+          chain[j * nx + i] = lp_study_model_drop(t, r, "multibody");
+          links[j * nx + i] = lp_study_model_drop(t, r, "links");
+        }
+  for (size_t k = 0; k < nx * ny; k++)
+    if (isfinite(conv[k]) && fabs(pct(conv[k], chain[k])) > CHAIN_CONVERGED)
+      marks[k] = " *";
+  fprintf(md, "\n");
+  cell_table(md, "### links", g->xs, nx, g->ys, ny, lk, marks);
+  fprintf(md,
+          "\nThe links preset at its defaults: K by the string's mass against the heavy bob's, "
+          "1 (the straight string) where Ms/M < %.2g, 8 elsewhere (docs/reduced_links.md, "
+          "\"The default K\"); K = 1 here at",
+          LP_LINKS_STRAIGHT_BELOW);
+  for (size_t j = 0; j < ny; j++)
+    for (size_t i = 0; i < nx; i++)
+      if (lp_links_default_count(g->x[i], g->y[j]) == 1)
+        fprintf(md, " %.3g/%.0f", g->x[i], g->y[j]);
+  fprintf(md, " (Ms/m / M/m).\n");
+  fprintf(md,
+          "\nThe chain's convergence in N: at every point where links differs from the chain "
+          "at N = %d by more than %.0f%% (or a run failed) the chain again at N = %d, on the "
+          "smallest grid of the map's values that covers them (`chain_convergence.csv`). "
+          "Where its drop moves by more than %.0f%% the chain is not converged in N there (* "
+          "above), and links is held to the chain at N = %d:\n\n"
+          "| Ms/m | M/m | chain N = %d (m) | chain N = %d (m) | the chain's change | links (m) | "
+          "links against N = %d | links against N = %d |\n|---|---|---|---|---|---|---|---|\n",
+          segments, LINKS_BOUND, 2 * segments, CHAIN_CONVERGED, 2 * segments, segments,
+          2 * segments, segments, 2 * segments);
+  size_t within = 0, total = 0, unconverged = 0, rescued = 0;
+  for (size_t j = 0; j < ny; j++)
+    for (size_t i = 0; i < nx; i++) {
+      size_t k = j * nx + i;
+      total++;
+      int ok = isfinite(lk->v[k]) && fabs(lk->v[k]) <= LINKS_BOUND;
+      within += ok;
+      if (!isfinite(conv[k]))
+        continue;
+      double change = pct(conv[k], chain[k]), against = pct(links[k], conv[k]);
+      int moved = fabs(change) > CHAIN_CONVERGED;
+      unconverged += !ok && moved;
+      rescued += !ok && moved && fabs(against) <= LINKS_BOUND;
+      fprintf(md, "| %.3g | %.0f | %.5f | %.5f | %+.1f%%%s | %.5f | %+.1f%% | %+.1f%% |\n", g->x[i],
+              g->y[j], chain[k], conv[k], change, moved ? " (not converged)" : "", links[k],
+              lk->v[k], against);
+    }
+  fprintf(md,
+          "\n%zu of %zu points within %.0f%% of the chain at N = %d. Of the %zu others, %zu "
+          "are points where the chain is not converged in N, and links is within %.0f%% of the "
+          "chain at N = %d at %zu of them.\n",
+          within, total, LINKS_BOUND, segments, total - within, unconverged, LINKS_BOUND,
+          2 * segments, rescued);
+}
+
+/* One model's drop at a point (Ms/m, M/m) of the experiment, lambda = Ms /
+ * length, as the sweep's mass-ratio axes set them. NaN where the run fails
+ * (its message into why). */
+static double point_drop(const study_opts *o, const lp_scenario *base, double x, double y,
+                         const char *model, char *why, size_t nwhy) {
+  char M[64], ms[64], lam[64];
+  snprintf(M, sizeof M, "%.17g", y * base->light_mass);
+  snprintf(ms, sizeof ms, "%.17g", x * base->light_mass);
+  snprintf(lam, sizeof lam, "%.17g", x * base->light_mass / base->string_length);
+  int chain = strcmp(model, "multibody") == 0;
+  const char *keys[4] = {"bobs.M", "string.mass", "string.linear_density", "reduced.preset"};
+  const char *values[4] = {M, ms, lam, model};
+  static lp_reduced_workspace ws;
+  static int made;
+  lp_error err;
+  lp_error_clear(&err);
+  if (!made)
+    made = lp_reduced_workspace_init(&ws, &err) == LP_OK;
+  lp_scenario sc;
+  lp_run_summary sum;
+  int rc = lp_study_scenario(o, chain, keys, values, chain ? 3 : 4, &sc, &err);
+  if (rc == LP_OK)
+    rc = lp_run_model(chain ? LP_MODEL_MULTIBODY : LP_MODEL_REDUCED, &ws, &sc, NULL, &sum, &err);
+  snprintf(why, nwhy, "%.300s", rc == LP_OK ? "" : err.msg);
+  return rc != LP_OK ? NAN : sum.arrested ? sum.arrest_drop : sum.final_drop;
+}
+
+/* A drop as a table cell (m), "failed" where the run failed. */
+static const char *drop_cell(char *buf, size_t n, double d) {
+  if (isfinite(d))
+    snprintf(buf, n, "%.5f", d);
+  else
+    snprintf(buf, n, "failed");
+  return buf;
+}
+
+/* A preset's drop against the chain's, % of it, or "" where either failed. */
+static const char *against_cell(char *buf, size_t n, double d, double chain) {
+  if (isfinite(d) && isfinite(chain))
+    snprintf(buf, n, "%+.1f%%", pct(d, chain));
+  else
+    snprintf(buf, n, "%s", isfinite(chain) ? "failed" : "");
+  return buf;
+}
+
+/* A number as a CSV cell: empty where it is not finite (a failed run). */
+static void csv_number(FILE *f, double v) {
+  if (isfinite(v))
+    fprintf(f, "%.10g", v);
+  fputc(',', f);
+}
+
+/* Points between and beyond the map's rows and columns, chosen after links'
+ * default K and grading were fixed: the chain at N, and at 2 N where links
+ * misses its bound; `offmap.csv` and a table. */
+static int offmap_section(FILE *md, const study_opts *o, int segments, lp_error *err) {
+  static const double points[][2] = {{2, 7.5}, {5, 15}, {0.5, 30}, {6.5, 8}};
+  lp_scenario base;
+  if (lp_study_scenario(o, 1, NULL, NULL, 0, &base, err) != LP_OK)
+    return err->code;
+  chain_opts *twice_opts = with_segments(o, 2 * segments, err);
+  if (!twice_opts)
+    return err->code;
+  char path[4200];
+  lp_atomic_file f;
+  if (lp_atomic_open(&f, lp_path_join(path, sizeof path, o->out_dir, "offmap.csv"), err)) {
+    free(twice_opts);
+    return err->code;
+  }
+  fprintf(f.fp,
+          "string.mass_ratio,bobs.mass_ratio,links_K,chain_drop,chain_%d_drop,links_drop,"
+          "massive_drop,corrected_drop,message\n",
+          2 * segments);
+  fprintf(md,
+          "\n## Off the map\n\nPoints between and beyond the map's rows and columns, chosen "
+          "after the links preset's default K and grading were fixed; the chain at N = %d, and "
+          "at N = %d where links misses %.0f%% of it (`offmap.csv`). Drop (m), and each reduced "
+          "preset's against the chain:\n\n| Ms/m | M/m | K | chain (m) | chain N = %d (m) | "
+          "links | massive | corrected |\n|---|---|---|---|---|---|---|---|\n",
+          segments, 2 * segments, LINKS_BOUND, 2 * segments);
+  for (size_t p = 0; p < sizeof points / sizeof points[0]; p++) {
+    double x = points[p][0], y = points[p][1];
+    char why[512] = "", w[512];
+    double chain = point_drop(o, &base, x, y, "multibody", why, sizeof why);
+    double d[3];
+    const char *presets[3] = {"links", "massive", "corrected"};
+    for (int k = 0; k < 3; k++) {
+      d[k] = point_drop(o, &base, x, y, presets[k], w, sizeof w);
+      if (!why[0] && w[0])
+        snprintf(why, sizeof why, "%s: %.300s", presets[k], w);
+    }
+    double twice = NAN;
+    if (!(fabs(pct(d[0], chain)) <= LINKS_BOUND))
+      twice = point_drop(&twice_opts->o, &base, x, y, "multibody", w, sizeof w);
+    int K = lp_links_default_count(x * base.light_mass, y * base.light_mass);
+    for (char *c = why; *c; c++)
+      if (*c == ',' || *c == '\n')
+        *c = ';';
+    fprintf(f.fp, "%.10g,%.10g,%d,", x, y, K);
+    csv_number(f.fp, chain);
+    csv_number(f.fp, twice);
+    for (int k = 0; k < 3; k++)
+      csv_number(f.fp, d[k]);
+    fprintf(f.fp, "%s\n", why);
+    char twice_cell[96] = "", c[4][32];
+    if (!(fabs(pct(d[0], chain)) <= LINKS_BOUND))
+      snprintf(twice_cell, sizeof twice_cell, "%s (links %s)", drop_cell(c[0], 32, twice),
+               against_cell(c[1], 32, d[0], twice));
+    fprintf(md, "| %.3g | %.3g | %d | %s | %s |", x, y, K, drop_cell(c[0], 32, chain), twice_cell);
+    for (int k = 0; k < 3; k++)
+      fprintf(md, " %s |", against_cell(c[k + 1], 32, d[k], chain));
+    fprintf(md, "\n");
+  }
+  free(twice_opts);
+  return lp_atomic_commit(&f, err);
+}
+
+/* The massive preset against its bound: 5% of the chain's drop up to Ms/m =
+ * 3.16, 10% at 10. */
+static void massive_bound(FILE *md, const grid *g, const cell_map *mass) {
+  size_t within = 0, total = 0;
+  fprintf(md, "\nThe massive preset against its bound (5%% of the chain's drop up to Ms/m = "
+              "3.16, 10%% at Ms/m = 10), the points it misses:\n\n");
+  for (size_t j = 0; j < g->ny; j++)
+    for (size_t i = 0; i < g->nx; i++) {
+      double ms = g->x[i], v = mass->v[j * g->nx + i];
+      double bound = ms > 5 ? 10 : 5;
+      total++;
+      if (isfinite(v) && fabs(v) <= bound)
+        within++;
+      else
+        fprintf(md, "- Ms/m = %.3g, M/m = %.0f: %+.1f%% (bound %.0f%%)\n", ms, g->ys[j], v, bound);
+    }
+  fprintf(md,
+          "\n%zu of %zu points within the bound; README's \"The massive string\" says "
+          "why the others are not (the chain's free string is not straight: "
+          "`free_string.md`).\n",
+          within, total);
+}
+
+static void failed_points(FILE *md, const lp_csv_table *t) {
+  const char *models[4] = {"reduced", "massive", "links", "multibody"};
+  size_t failed = 0;
+  for (size_t r = 0; r < t->nrows; r++)
+    for (int k = 0; k < 4; k++) {
+      char st[64];
+      snprintf(st, sizeof st, "%s_status", models[k]);
+      failed += strcmp(lp_study_text(t, r, st), "failed") == 0;
+    }
+  if (!failed)
+    return;
+  fprintf(md, "\nFailed points (status and message in `sweep.csv`):\n\n");
+  for (size_t r = 0; r < t->nrows; r++)
+    for (int k = 0; k < 4; k++) {
+      char st[64], msg[64];
+      snprintf(st, sizeof st, "%s_status", models[k]);
+      snprintf(msg, sizeof msg, "%s_message", models[k]);
+      if (strcmp(lp_study_text(t, r, st), "failed") == 0)
+        fprintf(md, "- Ms/m %s, M/m %s: %s failed: %.160s\n",
+                lp_study_text(t, r, "string.mass_ratio"), lp_study_text(t, r, "bobs.mass_ratio"),
+                k == 0 ? "corrected" : models[k], lp_study_text(t, r, msg));
+    }
+}
+
+static int write_map(const study_opts *o, const grid *g, const cell_map *corr, const cell_map *mass,
+                     const cell_map *lk, lp_error *err) {
+  /* The colour saturates at +-50% for corrected and massive: the largest
+   * strings differ by over 1000%, which would wash out the onset the map is
+   * for; at +-10% for links, whose bound is 3%. */
+  const char *xl = "string mass / light bob mass (log scale)", *yl = "mass ratio M/m";
+  lp_heatmap h[3] = {
+      {"corrected minus chain: drop, % of the chain's (colour saturates at 50%)", xl, yl, g->xs,
+       g->ys, corr->v, g->nx, g->ny, 1, "%+.0f%%", 50},
+      {"massive minus chain: drop, % of the chain's (colour saturates at 50%)", xl, yl, g->xs,
+       g->ys, mass->v, g->nx, g->ny, 1, "%+.0f%%", 50},
+      {"links minus chain: drop, % of the chain's (colour saturates at 10%)", xl, yl, g->xs, g->ys,
+       lk->v, g->nx, g->ny, 1, "%+.1f%%", 10},
+  };
+  char path[4200];
+  return lp_plot_heatmaps(lp_path_join(path, sizeof path, o->out_dir, "massive_string.png"), h, 3,
+                          1100, 1950, err);
+}
+
+static void intro(FILE *md) {
+  fprintf(md, "# The massive string\n\nRegenerate with `lp study massive-string` (from the "
+              "repository root). The experiment's setup with the string's mass Ms from 0.01 m "
+              "to 10 m (log; lambda = Ms / length follows) and M/m = 5, 10, 20, 40; the chain "
+              "and three reduced presets: corrected (the report's rod-like string: Ms/3 inertia "
+              "and Ms/2 torque in eq. 6, the wrapped part's inertia in eq. 21), massive (the "
+              "string's mass in the free side's inertia, weight and swing, the hanging side and "
+              "the wrap; README, \"The massive string\") and links (massive with the free string "
+              "K rigid links that can bend; docs/reduced_links.md). `sweep.csv` holds every "
+              "point (the massive and links presets' columns prefixed `massive_` and `links_`); "
+              "`massive_string.png` maps the three presets' drop differences.\n\n");
+  fprintf(md, "Reduced minus multibody drop (at arrest, else at the end), %% of the multibody "
+              "drop; heavy_y RMS difference over the run in brackets (mm).\n\n");
+}
+
 int lp_study_massive_string(const study_opts *o, lp_error *err) {
   char csv[4200], path[4200];
   lp_path_join(csv, sizeof csv, o->out_dir, "sweep.csv");
-  const char *vary[] = {"string.mass_ratio=0.01:10:7:log", "bobs.mass_ratio=5,10,20,40"};
   lp_error sweep_err;
   lp_error_clear(&sweep_err);
-  int rc = lp_study_sweep(o, csv, "corrected", LP_SWEEP_BOTH, "massive", vary, 2, &sweep_err);
+  int rc =
+      lp_study_sweep(o, csv, "corrected", LP_SWEEP_BOTH, "massive,links", map_vary, 2, &sweep_err);
   if (rc != LP_OK)
     return lp_fail(err, rc, "the massive-string sweep failed: %s", sweep_err.msg);
+  grid g;
+  lp_scenario base;
+  if (grid_of(&g, err) != LP_OK || lp_study_scenario(o, 1, NULL, NULL, 0, &base, err) != LP_OK)
+    return err->code;
+  const int segments = base.multibody.segments;
   lp_csv_table t;
   if (lp_csv_table_read(&t, csv, 0, err))
     return err->code;
-  double xs[16], ys[16];
-  size_t nx = 0, ny = 0;
-  for (size_t r = 0; r < t.nrows; r++) {
-    double x = log10(lp_study_number(&t, r, "string.mass_ratio")),
-           y = lp_study_number(&t, r, "bobs.mass_ratio");
-    size_t i = 0, j = 0;
-    while (i < nx && fabs(xs[i] - x) > 1e-9)
-      i++;
-    if (i == nx && nx < 16)
-      xs[nx++] = x;
-    while (j < ny && fabs(ys[j] - y) > 1e-9)
-      j++;
-    if (j == ny && ny < 16)
-      ys[ny++] = y;
-  }
-  static cell_map corr, mass;
-  cell_maps(&t, xs, nx, ys, ny, "reduced", "heavy_y_rms", &corr);
-  cell_maps(&t, xs, nx, ys, ny, "massive", "massive_heavy_y_rms", &mass);
-  /* The colour saturates at +-50%: the largest strings differ by over 1000%,
-   * which would wash out the onset the map is for. */
-  lp_heatmap h[2] = {
-      {"corrected minus chain: drop, % of the chain's (colour saturates at 50%)",
-       "string mass / light bob mass (log scale)", "mass ratio M/m", xs, ys, corr.v, nx, ny, 1,
-       "%+.0f%%", 50},
-      {"massive minus chain: drop, % of the chain's (colour saturates at 50%)",
-       "string mass / light bob mass (log scale)", "mass ratio M/m", xs, ys, mass.v, nx, ny, 1,
-       "%+.0f%%", 50},
-  };
-  rc = lp_plot_heatmaps(lp_path_join(path, sizeof path, o->out_dir, "massive_string.png"), h, 2,
-                        1100, 1300, err);
+  static cell_map corr, mass, lk;
+  cell_maps(&t, g.xs, g.nx, g.ys, g.ny, "reduced", "heavy_y_rms", &corr);
+  cell_maps(&t, g.xs, g.nx, g.ys, g.ny, "massive", "massive_heavy_y_rms", &mass);
+  cell_maps(&t, g.xs, g.nx, g.ys, g.ny, "links", "links_heavy_y_rms", &lk);
+  int miss[256] = {0};
+  static double conv[256];
+  for (size_t k = 0; k < g.nx * g.ny; k++)
+    miss[k] = !(fabs(lk.v[k]) <= LINKS_BOUND);
+  rc = chain_convergence(o, &g, miss, segments, conv, err);
+  if (rc == LP_OK)
+    rc = write_map(o, &g, &corr, &mass, &lk, err);
   lp_atomic_file f;
   if (rc == LP_OK)
     rc = lp_atomic_open(&f, lp_path_join(path, sizeof path, o->out_dir, "massive_string.md"), err);
   if (rc == LP_OK) {
     FILE *md = f.fp;
-    fprintf(md, "# The massive string\n\nRegenerate with `lp study massive-string` (from the "
-                "repository root). The experiment's setup with the string's mass Ms from 0.01 m "
-                "to 10 m (log; lambda = Ms / length follows) and M/m = 5, 10, 20, 40; the chain "
-                "and two reduced presets: corrected (the report's rod-like string: Ms/3 inertia "
-                "and Ms/2 torque in eq. 6, the wrapped part's inertia in eq. 21) and massive "
-                "(the string's mass in the free side's inertia, weight and swing, the hanging "
-                "side and the wrap; README, \"The massive string\"). `sweep.csv` holds every "
-                "point (the massive preset's columns prefixed `massive_`); "
-                "`massive_string.png` maps both presets' drop differences.\n\n");
-    fprintf(md, "Reduced minus multibody drop (at arrest, else at the end), %% of the multibody "
-                "drop; heavy_y RMS difference over the run in brackets (mm).\n\n");
-    cell_table(md, "### corrected", xs, nx, ys, ny, &corr);
+    intro(md);
+    cell_table(md, "### corrected", g.xs, g.nx, g.ys, g.ny, &corr, NULL);
     fprintf(md, "\n");
-    cell_table(md, "### massive", xs, nx, ys, ny, &mass);
+    cell_table(md, "### massive", g.xs, g.nx, g.ys, g.ny, &mass, NULL);
     fprintf(md, "\nThe lightest string at which the drops differ by more than 5%%, corrected:\n\n");
-    first_above(md, xs, nx, ys, ny, &corr);
+    first_above(md, g.xs, g.nx, g.ys, g.ny, &corr);
     fprintf(md, "\nmassive:\n\n");
-    first_above(md, xs, nx, ys, ny, &mass);
-    /* The issue's bound: 5% up to Ms/m = 3.16, 10% at 10. */
-    size_t within = 0, total = 0;
-    fprintf(md, "\nThe massive preset against its bound (5%% of the chain's drop up to Ms/m = "
-                "3.16, 10%% at Ms/m = 10), the points it misses:\n\n");
-    for (size_t j = 0; j < ny; j++)
-      for (size_t i = 0; i < nx; i++) {
-        double ms = pow(10, xs[i]), v = mass.v[j * nx + i];
-        double bound = ms > 5 ? 10 : 5;
-        total++;
-        if (isfinite(v) && fabs(v) <= bound)
-          within++;
-        else
-          fprintf(md, "- Ms/m = %.3g, M/m = %.0f: %+.1f%% (bound %.0f%%)\n", ms, ys[j], v, bound);
-      }
-    fprintf(md,
-            "\n%zu of %zu points within the bound; README's \"The massive string\" says "
-            "why the others are not (the chain's free string is not straight: "
-            "`free_string.md`).\n",
-            within, total);
-    size_t failed = 0;
-    for (size_t r = 0; r < t.nrows; r++)
-      failed += strcmp(lp_study_text(&t, r, "multibody_status"), "failed") == 0 ||
-                strcmp(lp_study_text(&t, r, "reduced_status"), "failed") == 0 ||
-                strcmp(lp_study_text(&t, r, "massive_status"), "failed") == 0;
-    if (failed) {
-      fprintf(md, "\nFailed points (status and message in `sweep.csv`):\n\n");
-      const char *models[3] = {"reduced", "massive", "multibody"};
-      for (size_t r = 0; r < t.nrows; r++)
-        for (int k = 0; k < 3; k++) {
-          char st[64], msg[64];
-          snprintf(st, sizeof st, "%s_status", models[k]);
-          snprintf(msg, sizeof msg, "%s_message", models[k]);
-          if (strcmp(lp_study_text(&t, r, st), "failed") == 0)
-            fprintf(md, "- Ms/m %s, M/m %s: %s failed: %.160s\n",
-                    lp_study_text(&t, r, "string.mass_ratio"),
-                    lp_study_text(&t, r, "bobs.mass_ratio"), k == 0 ? "corrected" : models[k],
-                    lp_study_text(&t, r, msg));
-        }
+    first_above(md, g.xs, g.nx, g.ys, g.ny, &mass);
+    massive_bound(md, &g, &mass);
+    links_section(md, &t, &g, &lk, conv, segments);
+    failed_points(md, &t);
+    rc = offmap_section(md, o, segments, err);
+    if (rc == LP_OK) {
+      report_setup(md, o);
+      light_bob_limit(md, o);
+      rc = lp_atomic_commit(&f, err);
+    } else {
+      lp_atomic_abort(&f);
     }
-    report_setup(md, o);
-    light_bob_limit(md, o);
-    rc = lp_atomic_commit(&f, err);
   }
   if (rc == LP_OK)
     lp_cli_print_file(path);
