@@ -114,8 +114,8 @@ static int links_setup(double string_ratio, double mass_ratio, const char *prese
 }
 
 /* The tolerances every drop of the links section is held to. */
-static const char *const tight[] = {"reduced", "rtol",       "1e-10", "reduced", "atol",
-                                    "1e-10",   "reduced",    "links_atol", "1e-10"};
+static const char *const tight[] = {"reduced", "rtol",    "1e-10",      "reduced", "atol",
+                                    "1e-10",   "reduced", "links_atol", "1e-10"};
 
 /* Median microseconds per run of each scenario, repeats alternating between
  * them, each repeat at least 0.05 s of runs. */

@@ -395,26 +395,33 @@ static void links_section(FILE *md, const lp_csv_table *t, const grid *g, const 
 /* One model's drop at a point (Ms/m, M/m) of the experiment, lambda = Ms /
  * length, as the sweep's mass-ratio axes set them. NaN where the run fails
  * (its message into why). */
-static double point_drop(const study_opts *o, const lp_scenario *base, double x, double y,
-                         const char *model, char *why, size_t nwhy) {
+static int point_run(const study_opts *o, const lp_scenario *base, double x, double y,
+                     const char *model, const char *links, lp_run_summary *sum, lp_error *err) {
   char M[64], ms[64], lam[64];
   snprintf(M, sizeof M, "%.17g", y * base->light_mass);
   snprintf(ms, sizeof ms, "%.17g", x * base->light_mass);
   snprintf(lam, sizeof lam, "%.17g", x * base->light_mass / base->string_length);
   int chain = strcmp(model, "multibody") == 0;
-  const char *keys[4] = {"bobs.M", "string.mass", "string.linear_density", "reduced.preset"};
-  const char *values[4] = {M, ms, lam, model};
+  const char *keys[5] = {"bobs.M", "string.mass", "string.linear_density", "reduced.preset",
+                         "reduced.links"};
+  const char *values[5] = {M, ms, lam, model, links};
   static lp_reduced_workspace ws;
   static int made;
-  lp_error err;
-  lp_error_clear(&err);
+  lp_error_clear(err);
   if (!made)
-    made = lp_reduced_workspace_init(&ws, &err) == LP_OK;
+    made = lp_reduced_workspace_init(&ws, err) == LP_OK;
   lp_scenario sc;
-  lp_run_summary sum;
-  int rc = lp_study_scenario(o, chain, keys, values, chain ? 3 : 4, &sc, &err);
+  int rc = lp_study_scenario(o, chain, keys, values, chain ? 3 : links ? 5 : 4, &sc, err);
   if (rc == LP_OK)
-    rc = lp_run_model(chain ? LP_MODEL_MULTIBODY : LP_MODEL_REDUCED, &ws, &sc, NULL, &sum, &err);
+    rc = lp_run_model(chain ? LP_MODEL_MULTIBODY : LP_MODEL_REDUCED, &ws, &sc, NULL, sum, err);
+  return rc;
+}
+
+static double point_drop(const study_opts *o, const lp_scenario *base, double x, double y,
+                         const char *model, char *why, size_t nwhy) {
+  lp_run_summary sum;
+  lp_error err;
+  int rc = point_run(o, base, x, y, model, NULL, &sum, &err);
   snprintf(why, nwhy, "%.300s", rc == LP_OK ? "" : err.msg);
   return rc != LP_OK ? NAN : sum.arrested ? sum.arrest_drop : sum.final_drop;
 }
@@ -507,6 +514,114 @@ static int offmap_section(FILE *md, const study_opts *o, int segments, lp_error 
   }
   free(twice_opts);
   return lp_atomic_commit(&f, err);
+}
+
+/* Why the links preset's default K is what it is: at every point of the
+ * map the links preset itself at K = 1 (a straight free string) and at
+ * K = 8, the change in the drop (the bend's effect on it) and the cost,
+ * against the string's mass over the heavy bob's; a table and
+ * links_default_k.png. */
+typedef struct bend_point {
+  double ms_over_M, x, y, d1, d8, effect;
+  long rhs1, rhs8;
+} bend_point;
+
+static int by_mass_ratio(const void *a, const void *b) {
+  double u = ((const bend_point *)a)->ms_over_M, v = ((const bend_point *)b)->ms_over_M;
+  return (u > v) - (u < v);
+}
+
+static int bend_plot(const study_opts *o, const bend_point *bp, size_t n, const grid *g,
+                     lp_error *err) {
+  static double bx[4][32], by[4][32], cx[32], c1[32], c8[32], lx[2], ly[2];
+  lp_series effect[5], cost[3];
+  size_t m[4] = {0};
+  for (size_t k = 0; k < n; k++) {
+    size_t j = 0;
+    while (j + 1 < g->ny && fabs(g->y[j] - bp[k].y) > 1e-9)
+      j++;
+    if (j < 4 && bp[k].effect > 0) {
+      bx[j][m[j]] = log10(bp[k].ms_over_M);
+      by[j][m[j]++] = log10(bp[k].effect);
+    }
+    cx[k] = log10(bp[k].ms_over_M);
+    c1[k] = log10((double)bp[k].rhs1);
+    c8[k] = log10((double)bp[k].rhs8);
+  }
+  static char labels[4][32];
+  for (size_t j = 0; j < 4 && j < g->ny; j++) {
+    snprintf(labels[j], sizeof labels[j], "M/m = %.0f", g->y[j]);
+    effect[j] = (lp_series){bx[j], by[j], NULL, m[j], labels[j], LP_SERIES_POINTS, (int)j + 1};
+  }
+  lx[0] = lx[1] = log10(LP_LINKS_STRAIGHT_BELOW);
+  ly[0] = -2.5;
+  ly[1] = 2.5;
+  effect[4] =
+      (lp_series){lx, ly, NULL, 2, "Ms/M = 0.04: K = 1 below, 8 above", LP_SERIES_DASHED, 7};
+  cost[0] = (lp_series){cx, c1, NULL, n, "K = 1", LP_SERIES_POINTS, 2};
+  cost[1] = (lp_series){cx, c8, NULL, n, "K = 8", LP_SERIES_POINTS, 1};
+  cost[2] = (lp_series){lx, (double[]){2, 6.5}, NULL, 2, "Ms/M = 0.04", LP_SERIES_DASHED, 7};
+  lp_panel panels[2] = {
+      {"the bend's effect: drop at K = 1 minus drop at K = 8, % of K = 8 (log10)",
+       "string mass / heavy bob mass Ms/M (log scale)", "log10 (effect, %)", effect, 5, 0, 1, 2, 0},
+      {"cost: right-hand sides a run (log10), Dormand-Prince, links_atol = 1e-3",
+       "string mass / heavy bob mass Ms/M (log scale)", "log10 (RHS evaluations)", cost, 3, 0, 1, 0,
+       0},
+  };
+  char path[4200];
+  return lp_plot_write(lp_path_join(path, sizeof path, o->out_dir, "links_default_k.png"), panels,
+                       2, 1, 1000, 1100, err);
+}
+
+static int default_k_section(FILE *md, const study_opts *o, const grid *g, lp_error *err) {
+  lp_scenario base;
+  if (lp_study_scenario(o, 0, NULL, NULL, 0, &base, err) != LP_OK)
+    return err->code;
+  bend_point bp[32];
+  size_t n = 0;
+  for (size_t j = 0; j < g->ny; j++)
+    for (size_t i = 0; i < g->nx && n < 32; i++) {
+      lp_run_summary s1, s8;
+      lp_error e;
+      bend_point *b = &bp[n];
+      b->x = g->x[i];
+      b->y = g->y[j];
+      b->ms_over_M = g->x[i] / g->y[j];
+      int ok = point_run(o, &base, b->x, b->y, "links", "1", &s1, &e) == LP_OK &&
+               point_run(o, &base, b->x, b->y, "links", "8", &s8, &e) == LP_OK;
+      b->d1 = ok ? s1.arrested ? s1.arrest_drop : s1.final_drop : NAN;
+      b->d8 = ok ? s8.arrested ? s8.arrest_drop : s8.final_drop : NAN;
+      b->effect = pct(b->d1, b->d8);
+      b->rhs1 = ok ? s1.rhs_evals : 0;
+      b->rhs8 = ok ? s8.rhs_evals : 0;
+      n++;
+    }
+  qsort(bp, n, sizeof bp[0], by_mass_ratio);
+  fprintf(md,
+          "\n### The links preset's default K\n\nThe links preset itself at K = 1 (its free "
+          "string straight: the massive preset's equations) and at K = 8 at every point of the "
+          "map, in order of the string's mass over the heavy bob's: the bend's effect on the "
+          "drop (K = 1 minus K = 8, %% of K = 8) and the right-hand sides a run costs "
+          "(`links_default_k.png`). The default K is 1 below Ms/M = %.2g, 8 above.\n\n"
+          "| Ms/M | Ms/m | M/m | drop, K = 1 (m) | drop, K = 8 (m) | the bend's effect | RHS, "
+          "K = 1 | RHS, K = 8 |\n|---|---|---|---|---|---|---|---|\n",
+          LP_LINKS_STRAIGHT_BELOW);
+  double below = 0, above = INFINITY;
+  for (size_t k = 0; k < n; k++) {
+    char c1[32], c8[32];
+    fprintf(md, "| %.4f | %.3g | %.0f | %s | %s | %+.2f%% | %ld | %ld |\n", bp[k].ms_over_M,
+            bp[k].x, bp[k].y, drop_cell(c1, 32, bp[k].d1), drop_cell(c8, 32, bp[k].d8),
+            bp[k].effect, bp[k].rhs1, bp[k].rhs8);
+    if (bp[k].ms_over_M < LP_LINKS_STRAIGHT_BELOW)
+      below = fmax(below, fabs(bp[k].effect));
+    else
+      above = fmin(above, fabs(bp[k].effect));
+  }
+  fprintf(md,
+          "\nBelow Ms/M = %.2g the bend moves the drop by at most %.2f%%; above it by at least "
+          "%.2f%%.\n",
+          LP_LINKS_STRAIGHT_BELOW, below, above);
+  return bend_plot(o, bp, n, g, err);
 }
 
 /* The massive preset against its bound: 5% of the chain's drop up to Ms/m =
@@ -634,7 +749,9 @@ int lp_study_massive_string(const study_opts *o, lp_error *err) {
     massive_bound(md, &g, &mass);
     links_section(md, &t, &g, &lk, conv, segments);
     failed_points(md, &t);
-    rc = offmap_section(md, o, segments, err);
+    rc = default_k_section(md, o, &g, err);
+    if (rc == LP_OK)
+      rc = offmap_section(md, o, segments, err);
     if (rc == LP_OK) {
       report_setup(md, o);
       light_bob_limit(md, o);
