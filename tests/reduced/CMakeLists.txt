@@ -31,12 +31,14 @@ lp_reduced_test(test_reduced_massive)
 add_test(NAME reduced.massive_analytic COMMAND test_reduced_massive cvode)
 add_test(NAME reduced.massive_analytic_arkode_dp COMMAND test_reduced_massive arkode-dp)
 # The links preset: K = 1 against massive, energy at mu = 0, the rope's cosh,
-# the heavy string's static capstan, convergence in K (test_reduced_links.c).
+# the heavy string's static capstan, convergence in K, the default
+# integration against 1e-10 (test_reduced_links.c).
 lp_reduced_test(test_reduced_links)
-foreach(case massive_at_one_link energy rope static_capstan sensitivities_refused)
+foreach(case massive_at_one_link energy rope static_capstan sensitivities_refused tolerance)
   add_test(NAME reduced.links_${case} COMMAND test_reduced_links ${case})
 endforeach()
 add_test(NAME reduced.links_energy_bdf COMMAND test_reduced_links energy cvode-bdf)
+add_test(NAME reduced.links_tolerance_bdf COMMAND test_reduced_links tolerance cvode-bdf)
 add_test(NAME reduced.links_convergence_in_k COMMAND test_reduced_links convergence)
 set_tests_properties(reduced.links_convergence_in_k PROPERTIES TIMEOUT 600)
 
@@ -44,6 +46,3 @@ set_tests_properties(reduced.links_convergence_in_k PROPERTIES TIMEOUT 600)
 add_executable(links_shape links_shape.c)
 target_link_libraries(links_shape PRIVATE lp_compare lp_reduced lp_core)
 target_include_directories(links_shape PRIVATE ${LP_TESTS_DIR})
-# The links preset's cost against corrected's in one process (not a test).
-add_executable(links_bench links_bench.c)
-target_link_libraries(links_bench PRIVATE lp_reduced lp_core)

@@ -17,7 +17,12 @@
  * - convergence: the drop at Ms/m = 3.16, M/m = 5 at K = 4, 8, 16, 32: each
  *   doubling of K moves it less, by a factor near 4 (second order);
  * - sensitivities_refused: asking CVODES' sensitivities of a links run is bad
- *   input (exit 2), not a silent wrong answer.
+ *   input (exit 2), not a silent wrong answer;
+ * - tolerance: the default integration (the links' angles and rates at
+ *   reduced.links_atol = 1e-3, the heavy bob at rtol = atol = 1e-8) gives the
+ *   drop of the same equations integrated at 1e-10 everywhere to 1e-5 m, at
+ *   two heavy strings where the default K is 8 and with K forced to 8 on the
+ *   report's light string (the stiffest case), with either method.
  * `test_reduced_links CASE [cvode|cvode-bdf|arkode-dp]`. */
 #include <stdio.h>
 #include <string.h>
@@ -238,6 +243,35 @@ static void convergence(void) {
          step[2], step[0] / step[1], step[1] / step[2]);
 }
 
+static void tolerance(void) {
+  static const char *const points[3][4] = {
+      {"bobs.M=0.0195", "string.mass=0.012332869", "string.linear_density=0.018407267", "8"},
+      {"bobs.M=0.0390", "string.mass=0.0039", "string.linear_density=0.0058208955", "8"},
+      {"bobs.M=0.030732", "string.mass=0.0004", "string.linear_density=0.00059", "8"}};
+  for (int k = 0; k < 3; k++) {
+    char kset[32];
+    snprintf(kset, sizeof kset, "reduced.links=%s", k == 2 ? points[k][3] : "0");
+    lp_scenario def, tight;
+    test_scenario(&def, LP_BASE_EXPERIMENT, 5, "reduced.preset=links", kset, points[k][0],
+                  points[k][1], points[k][2]);
+    test_scenario(&tight, LP_BASE_EXPERIMENT, 8, "reduced.preset=links", kset, points[k][0],
+                  points[k][1], points[k][2], "reduced.rtol=1e-10", "reduced.atol=1e-10",
+                  "reduced.links_atol=0");
+    lp_reduced_params p;
+    lp_links_params_from(&def, &p);
+    EXPECT(p.links == 8, "%s: K %d, expected 8 (Ms/M >= 0.04, or forced)", points[k][1], p.links);
+    lp_run_summary a, b;
+    if (run(&def, NULL, &a) || run(&tight, NULL, &b)) {
+      EXPECT(0, "tolerance run failed");
+      continue;
+    }
+    char what[128];
+    snprintf(what, sizeof what, "%s, K = 8, %s: drop at the defaults against 1e-10 (m)",
+             points[k][1], lp_method_name(method));
+    EXPECT_NEAR(drop_of(&a), drop_of(&b), 1e-5, what);
+  }
+}
+
 static void sensitivities_refused(void) {
   lp_scenario sc;
   test_scenario(&sc, LP_BASE_EXPERIMENT, 1, "reduced.preset=links");
@@ -291,6 +325,8 @@ int main(int argc, char **argv) {
     convergence();
   else if (strcmp(c, "sensitivities_refused") == 0)
     sensitivities_refused();
+  else if (strcmp(c, "tolerance") == 0)
+    tolerance();
   else {
     fprintf(stderr, "test_reduced_links: unknown case %s\n", c);
     return 2;
