@@ -271,6 +271,25 @@ static chain_opts *with_segments(const study_opts *o, int segments, lp_error *er
   return c;
 }
 
+/* Appends to spec, comma-separated, the values of one axis (along_x: Ms/m,
+ * else M/m) at which some point of the other axis is marked in miss[j * nx +
+ * i]; 1 if there was one. */
+static int covering_values(char *spec, size_t size, const grid *g, const int *miss, int along_x) {
+  size_t n = along_x ? g->nx : g->ny, m = along_x ? g->ny : g->nx;
+  int any = 0;
+  for (size_t a = 0; a < n; a++) {
+    int hit = 0;
+    for (size_t b = 0; b < m && !hit; b++)
+      hit = miss[along_x ? b * g->nx + a : a * g->nx + b];
+    if (hit) {
+      snprintf(spec + strlen(spec), size - strlen(spec), "%s%.17g", any ? "," : "",
+               along_x ? g->x[a] : g->y[a]);
+      any = 1;
+    }
+  }
+  return any;
+}
+
 /* The chain at twice the study's N on the smallest grid that covers every
  * point where links misses its bound against the chain at N, or a run failed
  * (miss[j * nx + i]); its drops into conv[] (NaN where not run or failed).
@@ -281,22 +300,7 @@ static int chain_convergence(const study_opts *o, const grid *g, const int *miss
   for (size_t k = 0; k < n; k++)
     conv[k] = NAN;
   char xs[512] = "string.mass_ratio=", ys[512] = "bobs.mass_ratio=";
-  int any = 0;
-  for (size_t i = 0; i < g->nx; i++)
-    for (size_t j = 0; j < g->ny; j++)
-      if (miss[j * g->nx + i]) {
-        snprintf(xs + strlen(xs), sizeof xs - strlen(xs), "%s%.17g", any & 1 ? "," : "", g->x[i]);
-        any |= 1;
-        break;
-      }
-  for (size_t j = 0; j < g->ny; j++)
-    for (size_t i = 0; i < g->nx; i++)
-      if (miss[j * g->nx + i]) {
-        snprintf(ys + strlen(ys), sizeof ys - strlen(ys), "%s%.17g", any & 2 ? "," : "", g->y[j]);
-        any |= 2;
-        break;
-      }
-  if (!any)
+  if (!covering_values(xs, sizeof xs, g, miss, 1) || !covering_values(ys, sizeof ys, g, miss, 0))
     return LP_OK;
   chain_opts *twice = with_segments(o, 2 * segments, err);
   if (!twice)
