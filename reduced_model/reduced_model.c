@@ -499,8 +499,14 @@ static int state_finite(const double *y, int n) {
 
 /* Integrates to tout or the next root. An explicit pair cannot take back a
  * stage that overshoots into the non-finite region (l < 0 as the string winds
- * fully): ARKODE's ERK has no recovery from a failed rhs. The run then goes on
- * from its last accepted state with CVODE, which has (STEP_RESTARTED). */
+ * fully; preset links, a trial stage of a large first step after an event):
+ * ARKODE's ERK has no recovery from a failed rhs. The run then goes on with
+ * CVODE, which has (STEP_RESTARTED), from ERK's last accepted state r->t. That
+ * may lie past tout, the output time being integrated to: the loop then
+ * writes tout's row from it. Where it lies past the output time after tout as
+ * well, CVODE would start ahead of a time still to be written and refuse to
+ * go back: the run goes on from the last state the loop holds instead
+ * (t_held, r->s: the last output time or event). */
 static int run_advance(run *r, double tout, int *status, int *found) {
   lp_integrator *ig = &r->ws->ig;
   lp_error *err = r->err;
@@ -509,6 +515,7 @@ static int run_advance(run *r, double tout, int *status, int *found) {
     r->t = tout;
     return STEP_ON;
   }
+  const double t_held = r->t;
   int adv = ig->ops->advance(ig, tout, &r->t, status, found, err);
   if (adv == LP_OK && r->c.sens)
     adv = ig->ops->get_sens(ig, r->ss.s, err);
@@ -522,9 +529,12 @@ static int run_advance(run *r, double tout, int *status, int *found) {
     lp_error_clear(err);
     r->c.rhs_failed = 0;
     r->method = LP_METHOD_CVODE;
+    if (r->traj && r->t >= tout + r->sc->output_dt)
+      r->t = t_held;
+    else
+      for (int i = 0; i < r->n; i++)
+        r->s[i] = y[i];
     lp_summary_add(r->sum, "cvode_from", r->t, "s");
-    for (int i = 0; i < r->n; i++)
-      r->s[i] = y[i];
     if (lp_integrator_start(ig, r->method, &r->prob, r->t, r->s, err) != LP_OK)
       return STEP_FAILED;
     return STEP_RESTARTED;

@@ -261,6 +261,13 @@ CASES = [
          r"reduced.preset = links \(the preset is corrected\)",
          "sweep --preset corrected --also-preset massive --set reduced.links=4 --vary bobs.mass_ratio=5 "
          "--out s.csv", absent="s.csv"),
+    # Dormand-Prince's first step after the arrest overshoots into a stage the
+    # links cannot be solved at, two output times past the last row written:
+    # the run goes on with CVODE from that row and arrests (it used to fail,
+    # CVODE refusing to start ahead of an output time still to be written).
+    case("sim.links_fallback_with_output", 0, r"^status +arrested",
+         "reduced --preset links --set bobs.M=0.078 --set string.mass=0.0039 "
+         "--set string.linear_density=0.0058208955223880597 --out t.csv"),
 ]
 
 
