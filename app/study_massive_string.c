@@ -212,9 +212,12 @@ static void first_above(FILE *md, const double *xs, size_t nx, const double *ys,
 }
 
 /* The links preset's bound on the map and off it: its drop within 3% of the
- * chain's (issue 22). The chain counts as converged in N at a point when its
- * drop moves by at most CHAIN_CONVERGED % from N to 2 N segments. */
+ * chain's (issue 22). The chain's convergence in N is checked at 2 N segments
+ * wherever links is more than CONVERGENCE_CHECK % from it, short of the bound
+ * too, so that a point the chain's N moves across the bound is seen; it
+ * counts as converged where its drop moves by at most CHAIN_CONVERGED %. */
 #define LINKS_BOUND 3.0
+#define CONVERGENCE_CHECK 2.0
 #define CHAIN_CONVERGED 1.0
 
 /* The map's grid: the axes' values as the sweep made them (exact), and their
@@ -291,8 +294,9 @@ static int covering_values(char *spec, size_t size, const grid *g, const int *mi
 }
 
 /* The chain at twice the study's N on the smallest grid that covers every
- * point where links misses its bound against the chain at N, or a run failed
- * (miss[j * nx + i]); its drops into conv[] (NaN where not run or failed).
+ * point where links is more than CONVERGENCE_CHECK % from the chain at N, or a
+ * run failed (miss[j * nx + i]); its drops into conv[] (NaN where not run or
+ * failed).
  * The sweep is the study's own, so --resume resumes it. */
 static int chain_convergence(const study_opts *o, const grid *g, const int *miss, int segments,
                              double *conv, lp_error *err) {
@@ -363,14 +367,15 @@ static void links_section(FILE *md, const lp_csv_table *t, const grid *g, const 
   fprintf(md, " (Ms/m / M/m).\n");
   fprintf(md,
           "\nThe chain's convergence in N: at every point where links differs from the chain "
-          "at N = %d by more than %.0f%% (or a run failed) the chain again at N = %d, on the "
-          "smallest grid of the map's values that covers them (`chain_convergence.csv`). "
+          "at N = %d by more than %.0f%% (short of its %.0f%% bound, so that points near it "
+          "are checked too; or where a run failed) the chain again at N = %d, on the smallest "
+          "grid of the map's values that covers them (`chain_convergence.csv`). "
           "Where its drop moves by more than %.0f%% the chain is not converged in N there (* "
           "above), and links is held to the chain at N = %d:\n\n"
           "| Ms/m | M/m | chain N = %d (m) | chain N = %d (m) | the chain's change | links (m) | "
           "links against N = %d | links against N = %d |\n|---|---|---|---|---|---|---|---|\n",
-          segments, LINKS_BOUND, 2 * segments, CHAIN_CONVERGED, 2 * segments, segments,
-          2 * segments, segments, 2 * segments);
+          segments, CONVERGENCE_CHECK, LINKS_BOUND, 2 * segments, CHAIN_CONVERGED, 2 * segments,
+          segments, 2 * segments, segments, 2 * segments);
   size_t within = 0, total = 0, unconverged = 0, rescued = 0;
   for (size_t j = 0; j < ny; j++)
     for (size_t i = 0; i < nx; i++) {
@@ -733,7 +738,7 @@ int lp_study_massive_string(const study_opts *o, lp_error *err) {
   int miss[256] = {0};
   static double conv[256];
   for (size_t k = 0; k < g.nx * g.ny; k++)
-    miss[k] = !(fabs(lk.v[k]) <= LINKS_BOUND);
+    miss[k] = !(fabs(lk.v[k]) <= CONVERGENCE_CHECK);
   rc = chain_convergence(o, &g, miss, segments, conv, err);
   if (rc == LP_OK)
     rc = write_map(o, &g, &corr, &mass, &lk, err);
