@@ -333,6 +333,31 @@ static int chain_convergence(const study_opts *o, const grid *g, const int *miss
 
 static double pct(double a, double b) { return 100 * (a - b) / b; }
 
+/* A drop as a table cell (m), "failed" where the run failed. */
+static const char *drop_cell(char *buf, size_t n, double d) {
+  if (isfinite(d))
+    snprintf(buf, n, "%.5f", d);
+  else
+    snprintf(buf, n, "failed");
+  return buf;
+}
+
+/* A preset's drop against the chain's, % of it, or "" where either failed. */
+static const char *against_cell(char *buf, size_t n, double d, double chain) {
+  if (isfinite(d) && isfinite(chain))
+    snprintf(buf, n, "%+.1f%%", pct(d, chain));
+  else
+    snprintf(buf, n, "%s", isfinite(chain) ? "failed" : "");
+  return buf;
+}
+
+/* A number as a CSV cell: empty where it is not finite (a failed run). */
+static void csv_number(FILE *f, double v) {
+  if (isfinite(v))
+    fprintf(f, "%.10g", v);
+  fputc(',', f);
+}
+
 /* The links preset on the map: its table (a * where the chain is not
  * converged in N), the convergence check's table and the bound's summary. */
 static void links_section(FILE *md, const lp_csv_table *t, const grid *g, const cell_map *lk,
@@ -389,9 +414,12 @@ static void links_section(FILE *md, const lp_csv_table *t, const grid *g, const 
       int moved = fabs(change) > CHAIN_CONVERGED;
       unconverged += !ok && moved;
       rescued += !ok && moved && fabs(against) <= LINKS_BOUND;
-      fprintf(md, "| %.3g | %.0f | %.5f | %.5f | %+.1f%%%s | %.5f | %+.1f%% | %+.1f%% |\n", g->x[i],
-              g->y[j], chain[k], conv[k], change, moved ? " (not converged)" : "", links[k],
-              lk->v[k], against);
+      char c[6][32];
+      fprintf(md, "| %.3g | %.0f | %s | %s | %s%s | %s | %s | %s |\n", g->x[i], g->y[j],
+              drop_cell(c[0], 32, chain[k]), drop_cell(c[1], 32, conv[k]),
+              against_cell(c[2], 32, conv[k], chain[k]), moved ? " (not converged)" : "",
+              drop_cell(c[3], 32, links[k]), against_cell(c[4], 32, links[k], chain[k]),
+              against_cell(c[5], 32, links[k], conv[k]));
     }
   fprintf(md,
           "\n%zu of %zu points within %.0f%% of the chain at N = %d. Of the %zu others, %zu "
@@ -433,31 +461,6 @@ static double point_drop(const study_opts *o, const lp_scenario *base, double x,
   int rc = point_run(o, base, x, y, model, NULL, &sum, &err);
   snprintf(why, nwhy, "%.300s", rc == LP_OK ? "" : err.msg);
   return rc != LP_OK ? NAN : sum.arrested ? sum.arrest_drop : sum.final_drop;
-}
-
-/* A drop as a table cell (m), "failed" where the run failed. */
-static const char *drop_cell(char *buf, size_t n, double d) {
-  if (isfinite(d))
-    snprintf(buf, n, "%.5f", d);
-  else
-    snprintf(buf, n, "failed");
-  return buf;
-}
-
-/* A preset's drop against the chain's, % of it, or "" where either failed. */
-static const char *against_cell(char *buf, size_t n, double d, double chain) {
-  if (isfinite(d) && isfinite(chain))
-    snprintf(buf, n, "%+.1f%%", pct(d, chain));
-  else
-    snprintf(buf, n, "%s", isfinite(chain) ? "failed" : "");
-  return buf;
-}
-
-/* A number as a CSV cell: empty where it is not finite (a failed run). */
-static void csv_number(FILE *f, double v) {
-  if (isfinite(v))
-    fprintf(f, "%.10g", v);
-  fputc(',', f);
 }
 
 /* Points between and beyond the map's rows and columns, chosen after links'
