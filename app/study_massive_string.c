@@ -687,7 +687,8 @@ static int write_map(const study_opts *o, const grid *g, const cell_map *corr, c
                      const cell_map *lk, lp_error *err) {
   /* The colour saturates at +-50% for corrected and massive: the largest
    * strings differ by over 1000%, which would wash out the onset the map is
-   * for; at +-10% for links, whose bound is 3%. */
+   * for; at +-10% for links, whose bound is 3%, on a page of its own (three
+   * panels on one page leave too little of each below its text). */
   const char *xl = "string mass / light bob mass (log scale)", *yl = "mass ratio M/m";
   lp_heatmap h[3] = {
       {"corrected minus chain: drop, % of the chain's (colour saturates at 50%)", xl, yl, g->xs,
@@ -698,8 +699,12 @@ static int write_map(const study_opts *o, const grid *g, const cell_map *corr, c
        lk->v, g->nx, g->ny, 1, "%+.1f%%", 10},
   };
   char path[4200];
-  return lp_plot_heatmaps(lp_path_join(path, sizeof path, o->out_dir, "massive_string.png"), h, 3,
-                          1100, 1950, err);
+  int rc = lp_plot_heatmaps(lp_path_join(path, sizeof path, o->out_dir, "massive_string.png"), h, 2,
+                            1100, 1300, err);
+  if (rc == LP_OK)
+    rc = lp_plot_heatmap(lp_path_join(path, sizeof path, o->out_dir, "links_map.png"), &h[2], 1100,
+                         650, err);
+  return rc;
 }
 
 static void intro(FILE *md) {
@@ -712,7 +717,8 @@ static void intro(FILE *md) {
               "the wrap; README, \"The massive string\") and links (massive with the free string "
               "K rigid links that can bend; docs/reduced_links.md). `sweep.csv` holds every "
               "point (the massive and links presets' columns prefixed `massive_` and `links_`); "
-              "`massive_string.png` maps the three presets' drop differences.\n\n");
+              "`massive_string.png` maps corrected's and massive's drop differences, "
+              "`links_map.png` links'.\n\n");
   fprintf(md, "Reduced minus multibody drop (at arrest, else at the end), %% of the multibody "
               "drop; heavy_y RMS difference over the run in brackets (mm).\n\n");
 }
