@@ -293,7 +293,20 @@ static void bench_links_map(FILE *o, int quick, lp_error *err) {
   free(ref);
 }
 
+/* The machine's load average over the last minute, from /proc/loadavg (NaN
+ * where there is none): the machine may be shared. */
+static double load_average(void) {
+  double load = NAN;
+  FILE *f = fopen("/proc/loadavg", "r");
+  if (f && fscanf(f, "%lf", &load) != 1)
+    load = NAN;
+  if (f)
+    fclose(f);
+  return load;
+}
+
 static void bench_links(FILE *o, int quick, lp_error *err) {
+  double load = load_average();
   fprintf(o,
           "\n## The links preset against corrected\n\n"
           "The experiment (0.4 s, stick-slip events), links at its defaults (K by Ms/M: 1 where "
@@ -305,6 +318,8 @@ static void bench_links(FILE *o, int quick, lp_error *err) {
           LP_LINKS_STRAIGHT_BELOW, quick ? 3 : 9);
   bench_links_runs(o, quick ? 3 : 9, err);
   bench_links_map(o, quick, err);
+  fprintf(o, "\nThe machine's load average: %.2f before this section, %.2f after.\n", load,
+          load_average());
 }
 
 /* SciPy's RK45 and Octave's ode45 on the published script's equations (the

@@ -43,10 +43,10 @@ done
 # The links' free string against the chain's
 
 Regenerate with `scripts/links_shape.sh`. The experiment's setup, lambda = Ms / length; the
-links preset at its defaults (K = 8, nodes at (j / K)^2 of the free length) and the chain at
-N = 250. `links_shape_3.16_5.png` and `links_shape_10_10.png` draw the links' string (solid,
-its 9 nodes) over the chain's joints (dashed, all 251, the wound ones on the rod) every
-0.05 s up to the links' arrest.
+links preset at its defaults (K = 8 at both points by Ms/M, nodes at (j / K)^2 of the free
+length; links_atol = 1e-3) and the chain at N = 250. `links_shape_3.16_5.png` and
+`links_shape_10_10.png` draw the links' string (solid, its 9 nodes) over the chain's joints
+(dashed, all 251, the wound ones on the rod) every 0.05 s up to the links' arrest.
 
 Lead: the first link's direction (where the string leaves the rod) ahead of the chord from
 the tangent point to the light bob, rad, report convention; bow: the largest distance of a
