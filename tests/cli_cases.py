@@ -195,11 +195,19 @@ CASES = [
     no_output("multibody.sim.blowup_exit3", 3, r"multibody model failed at t = 0\.[0-9]+ s: .*blew up",
               "multibody --set multibody.dt=1e-3 --set multibody.rotary_inertia_scale=1 --set multibody.auto_substep=false"),
     # The links preset's bad input: exit 2 naming the file or argument and the key.
-    no_output("input.links_zero", 2, r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 0\)", "reduced --preset links --set reduced.links=0"),
-    no_output("input.links_too_many", 2, r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64 \(got 1000000\)", "reduced --preset links --set reduced.links=1000000"),
-    no_output("input.links_not_a_count", 2, r"--set reduced.links \(argument 5\): '8.5' is not an integer", "reduced --preset links --set reduced.links=8.5"),
+    no_output("input.links_negative", 2,
+              r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64, or 0 for the "
+              r"default by Ms / M \(got -1\)",
+              "reduced --preset links --set reduced.links=-1"),
+    no_output("input.links_too_many", 2,
+              r"--set reduced.links \(argument 5\): links must be an integer from 1 to 64, or 0 for the "
+              r"default by Ms / M \(got 1000000\)",
+              "reduced --preset links --set reduced.links=1000000"),
+    no_output("input.links_not_a_count", 2, r"--set reduced.links \(argument 5\): '8.5' is not an integer",
+              "reduced --preset links --set reduced.links=8.5"),
     bad_ini("input.links_file_line",
-            r"s.ini:3: \[reduced\] links: links must be an integer from 1 to 64 \(got -3\)",
+            r"s.ini:3: \[reduced\] links: links must be an integer from 1 to 64, or 0 for the "
+            r"default by Ms / M \(got -3\)",
             "[reduced]\npreset = links\nlinks = -3\n"),
     no_output("input.links_needs_preset", 2,
               r"--set reduced.links \(argument 5\): reduced.links is the links preset's; set "
@@ -210,6 +218,52 @@ CASES = [
          "sensitivity --preset links --keys rod.mu"),
     case("input.links_runs", 0, r"reduced \(links, arkode-dp\)",
          "reduced --preset links --set reduced.links=3 --set run.t_end=0.05 --out t.csv"),
+    # The default K by Ms / M (reduced.links = 0): the report's string (Ms / M =
+    # 0.013) runs straight, K = 1; a string half the heavy bob's mass, K = 8.
+    case("input.links_default_straight", 0, r"^links +1 *$",
+         "reduced --preset links --set run.t_end=0.05"),
+    case("input.links_default_bent", 0, r"^links +8 *$",
+         "reduced --preset links --set string.mass=0.0154 --set run.t_end=0.05"),
+    no_output("input.links_atol_negative", 2,
+              r"--set reduced.links_atol \(argument 5\): links_atol must be in \[0, 1\) \(got -1; 0: atol\)",
+              "reduced --preset links --set reduced.links_atol=-1"),
+    bad_ini("input.links_atol_file_line",
+            r"s.ini:3: \[reduced\] links_atol: '1e-3rad' is not a number",
+            "[reduced]\npreset = links\nlinks_atol = 1e-3rad\n"),
+    no_output("input.links_atol_needs_preset", 2,
+              r"--set reduced.links_atol \(argument 5\): reduced.links_atol is the links preset's; set "
+              r"reduced.preset = links \(the preset is massive\)",
+              "reduced --preset massive --set reduced.links_atol=1e-4"),
+    # --also-preset repeated: each preset's columns in the order given; a --set
+    # of a key one preset owns goes to that preset's runs alone.
+    case("sweep.also_presets_columns", 0,
+         "reduced_message,massive_status,.*,massive_message,links_status,links_final_drop",
+         ["sh", "-c", "{lp} sweep --preset corrected --also-preset massive --also-preset links "
+          "--vary string.mass_ratio=0.1,3 --set run.t_end=0.05 --out s.csv >/dev/null && head -1 s.csv"]),
+    case("sweep.also_presets_comma", 0, "massive_message,links_status",
+         ["sh", "-c", "{lp} sweep --also-preset massive,links --vary string.mass_ratio=0.1 "
+          "--set run.t_end=0.05 --out s.csv >/dev/null && head -1 s.csv"]),
+    case("sweep.also_preset_twice", 2, "--also-preset links: given twice",
+         "sweep --also-preset links --also-preset links --vary rod.mu=0.1 --out s.csv", absent="s.csv"),
+    case("sweep.also_preset_key_routed", 0, "1 point .* 0 failed",
+         "sweep --preset corrected --also-preset links --set reduced.links=2 --vary bobs.mass_ratio=5 "
+         "--set run.t_end=0.05 --out s.csv"),
+    case("sweep.also_preset_key_checked", 2,
+         r"--set reduced.links \(argument [0-9]+\): links must be an integer from 1 to 64",
+         "sweep --preset corrected --also-preset links --set reduced.links=100 --vary bobs.mass_ratio=5 "
+         "--out s.csv", absent="s.csv"),
+    case("sweep.also_preset_key_no_run", 2,
+         r"--set reduced.links \(argument [0-9]+\): reduced.links is the links preset's; set "
+         r"reduced.preset = links \(the preset is corrected\)",
+         "sweep --preset corrected --also-preset massive --set reduced.links=4 --vary bobs.mass_ratio=5 "
+         "--out s.csv", absent="s.csv"),
+    # Dormand-Prince's first step after the arrest overshoots into a stage the
+    # links cannot be solved at, two output times past the last row written:
+    # the run goes on with CVODE from that row and arrests (it used to fail,
+    # CVODE refusing to start ahead of an output time still to be written).
+    case("sim.links_fallback_with_output", 0, r"^status +arrested",
+         "reduced --preset links --set bobs.M=0.078 --set string.mass=0.0039 "
+         "--set string.linear_density=0.0058208955223880597 --out t.csv"),
 ]
 
 

@@ -17,7 +17,12 @@
  * - convergence: the drop at Ms/m = 3.16, M/m = 5 at K = 4, 8, 16, 32: each
  *   doubling of K moves it less, by a factor near 4 (second order);
  * - sensitivities_refused: asking CVODES' sensitivities of a links run is bad
- *   input (exit 2), not a silent wrong answer.
+ *   input (exit 2), not a silent wrong answer;
+ * - tolerance: the default integration (the links' angles and rates at
+ *   reduced.links_atol = 1e-3, the heavy bob at rtol = atol = 1e-8) gives the
+ *   drop of the same equations integrated at 1e-10 everywhere to 1e-5 m, at
+ *   two heavy strings where the default K is 8 and with K forced to 8 on the
+ *   report's light string (the stiffest case), with either method.
  * `test_reduced_links CASE [cvode|cvode-bdf|arkode-dp]`. */
 #include <stdio.h>
 #include <string.h>
@@ -53,7 +58,8 @@ static void massive_at_one_link(void) {
   for (int k = 0; k < 2; k++) {
     lp_scenario a, b;
     test_scenario(&a, LP_BASE_EXPERIMENT, 2, "reduced.preset=massive", strings[k]);
-    test_scenario(&b, LP_BASE_EXPERIMENT, 3, "reduced.preset=links", "reduced.links=1", strings[k]);
+    test_scenario(&b, LP_BASE_EXPERIMENT, 4, "reduced.preset=links", "reduced.links=1",
+                  "reduced.links_atol=0", strings[k]);
     lp_traj ta, tb;
     lp_run_summary sa, sb;
     if (run(&a, &ta, &sa) || run(&b, &tb, &sb)) {
@@ -102,9 +108,9 @@ static void energy(const char *mu, int conserved) {
   lp_scenario sc;
   char mus[64];
   snprintf(mus, sizeof mus, "rod.mu_static=%s", mu + 7);
-  test_scenario(&sc, LP_BASE_EXPERIMENT, 9, "reduced.preset=links", "reduced.links=8",
+  test_scenario(&sc, LP_BASE_EXPERIMENT, 10, "reduced.preset=links", "reduced.links=8",
                 "bobs.M=0.02", "string.mass=0.01", mu, mus, "run.t_end=0.3", "reduced.rtol=1e-10",
-                "reduced.atol=1e-12");
+                "reduced.atol=1e-12", "reduced.links_atol=0");
   lp_reduced_params p;
   lp_links_params_from(&sc, &p);
   energy_watch w = {&p, 0, 0, 0, 0, 0};
@@ -140,10 +146,11 @@ static void energy(const char *mu, int conserved) {
 
 static void rope(void) {
   lp_scenario sc;
-  test_scenario(&sc, LP_BASE_EXPERIMENT, 14, "reduced.preset=links", "reduced.links=4",
+  test_scenario(&sc, LP_BASE_EXPERIMENT, 15, "reduced.preset=links", "reduced.links=4",
                 "release.theta0=0", "release.free_length=0.4", "run.output_dt=0.002",
-                "reduced.rtol=1e-10", "reduced.atol=1e-12", "bobs.m=0", "bobs.M=0", "rod.mu=0",
-                "rod.mu_static=0", "string.mass=0.02", "run.t_end=0.3", "reduced.method=cvode");
+                "reduced.rtol=1e-10", "reduced.atol=1e-12", "reduced.links_atol=0", "bobs.m=0",
+                "bobs.M=0", "rod.mu=0", "rod.mu_static=0", "string.mass=0.02", "run.t_end=0.3",
+                "reduced.method=cvode");
   lp_traj tr;
   lp_run_summary sum;
   if (run(&sc, &tr, &sum)) {
@@ -236,6 +243,35 @@ static void convergence(void) {
          step[2], step[0] / step[1], step[1] / step[2]);
 }
 
+static void tolerance(void) {
+  static const char *const points[3][4] = {
+      {"bobs.M=0.0195", "string.mass=0.012332869", "string.linear_density=0.018407267", "8"},
+      {"bobs.M=0.0390", "string.mass=0.0039", "string.linear_density=0.0058208955", "8"},
+      {"bobs.M=0.030732", "string.mass=0.0004", "string.linear_density=0.00059", "8"}};
+  for (int k = 0; k < 3; k++) {
+    char kset[32];
+    snprintf(kset, sizeof kset, "reduced.links=%s", k == 2 ? points[k][3] : "0");
+    lp_scenario def, tight;
+    test_scenario(&def, LP_BASE_EXPERIMENT, 5, "reduced.preset=links", kset, points[k][0],
+                  points[k][1], points[k][2]);
+    test_scenario(&tight, LP_BASE_EXPERIMENT, 8, "reduced.preset=links", kset, points[k][0],
+                  points[k][1], points[k][2], "reduced.rtol=1e-10", "reduced.atol=1e-10",
+                  "reduced.links_atol=0");
+    lp_reduced_params p;
+    lp_links_params_from(&def, &p);
+    EXPECT(p.links == 8, "%s: K %d, expected 8 (Ms/M >= 0.04, or forced)", points[k][1], p.links);
+    lp_run_summary a, b;
+    if (run(&def, NULL, &a) || run(&tight, NULL, &b)) {
+      EXPECT(0, "tolerance run failed");
+      continue;
+    }
+    char what[128];
+    snprintf(what, sizeof what, "%s, K = 8, %s: drop at the defaults against 1e-10 (m)",
+             points[k][1], lp_method_name(method));
+    EXPECT_NEAR(drop_of(&a), drop_of(&b), 1e-5, what);
+  }
+}
+
 static void sensitivities_refused(void) {
   lp_scenario sc;
   test_scenario(&sc, LP_BASE_EXPERIMENT, 1, "reduced.preset=links");
@@ -289,6 +325,8 @@ int main(int argc, char **argv) {
     convergence();
   else if (strcmp(c, "sensitivities_refused") == 0)
     sensitivities_refused();
+  else if (strcmp(c, "tolerance") == 0)
+    tolerance();
   else {
     fprintf(stderr, "test_reduced_links: unknown case %s\n", c);
     return 2;
