@@ -18,6 +18,11 @@ double lp_bench_now(void);
 lp_bench_stats lp_bench_summarize(double *v, int n);
 /* "CPU model, N cores online". */
 void lp_bench_machine(char *buf, size_t n);
+/* Opens out_dir/name for the report (out_dir made if missing), written in
+ * place only at lp_atomic_commit. */
+struct lp_atomic_file;
+int lp_bench_report_open(struct lp_atomic_file *f, const char *out_dir, const char *name,
+                         lp_error *err);
 
 int lp_bench_reduced(const char *out_dir, int quick, lp_error *err);
 int lp_bench_sweep(const char *out_dir, int quick, lp_error *err);

@@ -1,5 +1,8 @@
 #include "bench.h"
 
+#include "atomic_file.h"
+#include "paths.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,4 +43,12 @@ void lp_bench_machine(char *buf, size_t n) {
   if (f)
     fclose(f);
   snprintf(buf, n, "%s, %ld cores online", model, sysconf(_SC_NPROCESSORS_ONLN));
+}
+
+int lp_bench_report_open(struct lp_atomic_file *f, const char *out_dir, const char *name,
+                         lp_error *err) {
+  char path[4200];
+  if (lp_make_dirs(out_dir, err) != LP_OK)
+    return err->code;
+  return lp_atomic_open(f, lp_path_join(path, sizeof path, out_dir, name), err);
 }

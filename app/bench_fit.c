@@ -139,13 +139,12 @@ static double time_mc(int n, int threads) {
 }
 
 int lp_bench_fit(const char *out_dir, int quick, lp_error *err) {
-  char path[4200], traj[4200], table[4200];
-  lp_path_join(path, sizeof path, out_dir, "fit.md");
+  char traj[4200], table[4200];
   if (lp_data_path(traj, sizeof traj, "examples/fit_trajectory.csv", err) != LP_OK ||
       lp_data_path(table, sizeof table, "reference/paper_table.csv", err) != LP_OK)
     return err->code;
   lp_atomic_file f;
-  if (lp_atomic_open(&f, path, err) != LP_OK)
+  if (lp_bench_report_open(&f, out_dir, "fit.md", err) != LP_OK)
     return err->code;
   FILE *o = f.fp;
   const int rep = quick ? 3 : 9;
@@ -208,6 +207,6 @@ int lp_bench_fit(const char *out_dir, int quick, lp_error *err) {
           n, t1, n / t1, t2, n / t2, t1 / t2);
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
-  lp_cli_print_file(path);
+  lp_cli_print_file(f.path);
   return LP_OK;
 }

@@ -28,7 +28,7 @@ static void size_scenario(const lp_scenario *base, double seg_len, int n, double
 int lp_bench_multibody(const char *out_dir, int quick, lp_error *err) {
   static const int sizes[] = {50, 100, 200, 400};
   int nsizes = quick ? 2 : 4;
-  char mach[512], path[4200];
+  char mach[512];
   lp_bench_machine(mach, sizeof mach);
   if (lp_make_dirs(out_dir, err) != LP_OK)
     return err->code;
@@ -85,7 +85,7 @@ int lp_bench_multibody(const char *out_dir, int quick, lp_error *err) {
   int full_rc = quick ? LP_OK : lp_multibody_run(&base, NULL, &full, &e);
   double full_wall = lp_bench_now() - t0;
   lp_atomic_file f;
-  if (lp_atomic_open(&f, lp_path_join(path, sizeof path, out_dir, "multibody.md"), err))
+  if (lp_bench_report_open(&f, out_dir, "multibody.md", err) != LP_OK)
     return err->code;
   FILE *o = f.fp;
   fprintf(o,
@@ -134,6 +134,6 @@ int lp_bench_multibody(const char *out_dir, int quick, lp_error *err) {
   }
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
-  lp_cli_print_file(path);
+  lp_cli_print_file(f.path);
   return LP_OK;
 }

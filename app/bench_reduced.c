@@ -322,6 +322,13 @@ static void bench_links(FILE *o, int quick, lp_error *err) {
           load_average());
 }
 
+/* One row of the speed table: what ran, how, and the time per run (us). */
+static void speed_row(FILE *o, const char *run, const char *method, lp_bench_stats t, long steps,
+                      long rhs) {
+  fprintf(o, "| %s | %s | %.2f [%.2f, %.2f] | %.0f | %ld | %ld |\n", run, method, t.median, t.lo,
+          t.hi, 1e6 / t.median, steps, rhs);
+}
+
 /* SciPy's RK45 and Octave's ode45 on the published script's equations (the
  * data folder's bench/ scripts), where they are installed. */
 typedef struct external_solvers {
@@ -374,12 +381,10 @@ int lp_bench_reduced(const char *out_dir, int quick, lp_error *err) {
   lp_bench_stats c2 = time_reduced(&cv, runs, repeats, &rhs_c, &steps_c, err);
   double ours_dp = 0.5 * (d.median + d2.median), ours_cv = 0.5 * (c.median + c2.median);
 
-  char mach[512], path[4200];
+  char mach[512];
   lp_bench_machine(mach, sizeof mach);
-  if (lp_make_dirs(out_dir, err) != LP_OK)
-    return err->code;
   lp_atomic_file f;
-  if (lp_atomic_open(&f, lp_path_join(path, sizeof path, out_dir, "reduced.md"), err))
+  if (lp_bench_report_open(&f, out_dir, "reduced.md", err) != LP_OK)
     return err->code;
   FILE *o = f.fp;
   fprintf(o,
@@ -391,26 +396,14 @@ int lp_bench_reduced(const char *out_dir, int quick, lp_error *err) {
           mach, runs, repeats);
   fprintf(o, "| run | method | us per run | runs per second | steps | RHS evaluations |\n"
              "|---|---|---|---|---|---|\n");
-  fprintf(o,
-          "| default scenario (published script, paper-code, rtol = atol = 1e-8, 0.3 s) | "
-          "ARKODE Dormand-Prince 5(4) (default) | %.2f [%.2f, %.2f] | %.0f | %ld | %ld |\n",
-          d.median, d.lo, d.hi, 1e6 / d.median, steps_d, rhs_d);
-  fprintf(o,
-          "| same, repeated after the external solvers | ARKODE Dormand-Prince 5(4) (default) | "
-          "%.2f [%.2f, %.2f] | %.0f | %ld | %ld |\n",
-          d2.median, d2.lo, d2.hi, 1e6 / d2.median, steps_d, rhs_d);
-  fprintf(o,
-          "| default scenario | CVODE Adams (`--set reduced.method=cvode`) | %.2f [%.2f, %.2f] | "
-          "%.0f | %ld | %ld |\n",
-          c.median, c.lo, c.hi, 1e6 / c.median, steps_c, rhs_c);
-  fprintf(o,
-          "| same, repeated after the external solvers | CVODE Adams | %.2f [%.2f, %.2f] | %.0f | "
-          "%ld | %ld |\n",
-          c2.median, c2.lo, c2.hi, 1e6 / c2.median, steps_c, rhs_c);
-  fprintf(o,
-          "| experiment, corrected (stick-slip events, 0.4 s) | ARKODE Dormand-Prince 5(4) "
-          "(default) | %.2f [%.2f, %.2f] | %.0f | %ld | %ld |\n",
-          e.median, e.lo, e.hi, 1e6 / e.median, steps_e, rhs_e);
+  speed_row(o, "default scenario (published script, paper-code, rtol = atol = 1e-8, 0.3 s)",
+            "ARKODE Dormand-Prince 5(4) (default)", d, steps_d, rhs_d);
+  speed_row(o, "same, repeated after the external solvers", "ARKODE Dormand-Prince 5(4) (default)",
+            d2, steps_d, rhs_d);
+  speed_row(o, "default scenario", "CVODE Adams (`--set reduced.method=cvode`)", c, steps_c, rhs_c);
+  speed_row(o, "same, repeated after the external solvers", "CVODE Adams", c2, steps_c, rhs_c);
+  speed_row(o, "experiment, corrected (stick-slip events, 0.4 s)",
+            "ARKODE Dormand-Prince 5(4) (default)", e, steps_e, rhs_e);
   fprintf(o, "\n## Against other solvers on the same equations, same invocation\n\n"
              "The published script's equations (bench/bench_scipy.py, bench/bench_octave.m), "
              "integrated to 0.3 s at rtol = atol = 1e-8.\n\n"
@@ -462,6 +455,6 @@ int lp_bench_reduced(const char *out_dir, int quick, lp_error *err) {
   bench_links(o, quick, err);
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
-  lp_cli_print_file(path);
+  lp_cli_print_file(f.path);
   return LP_OK;
 }

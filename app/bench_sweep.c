@@ -190,12 +190,10 @@ int lp_bench_sweep(const char *out_dir, int quick, lp_error *err) {
     s1[m] = lp_bench_summarize(t1, repeats);
     s2[m] = lp_bench_summarize(t2, repeats);
   }
-  char mach[512], path[4200];
+  char mach[512];
   lp_bench_machine(mach, sizeof mach);
-  if (lp_make_dirs(out_dir, err) != LP_OK)
-    return err->code;
   lp_atomic_file f;
-  if (lp_atomic_open(&f, lp_path_join(path, sizeof path, out_dir, "sweep.md"), err))
+  if (lp_bench_report_open(&f, out_dir, "sweep.md", err) != LP_OK)
     return err->code;
   fprintf(f.fp,
           "# Sweep throughput\n\nRegenerate with `lp bench sweep` (Release build). "
@@ -217,7 +215,7 @@ int lp_bench_sweep(const char *out_dir, int quick, lp_error *err) {
   }
   if (lp_atomic_commit(&f, err) != LP_OK)
     return err->code;
-  lp_cli_print_file(path);
+  lp_cli_print_file(f.path);
   for (int m = 0; m < NMETHODS; m++)
     lp_sweep_free(&sw[m]);
   return LP_OK;

@@ -467,33 +467,11 @@ int lp_links_rhs(const lp_reduced_params *p, lp_heavy_mode mode, const double *s
 /* The hanging side's weight against the rod's static grip (reduced_massive.c). */
 static void hold_margins(const lp_reduced_params *p, const double *s, double mu_hold, double *down,
                          double *up) {
-  double tr = lp_links_static_light_tension(p, s);
-  double sigma = lp_wrap_angle(s[LP_THETA]);
-  double w = p->lambda_string * p->r * p->g;
-  double hi = tr * exp(mu_hold * sigma) - w * lp_massive_wrap_weight(mu_hold, sigma);
-  double lo = tr * exp(-mu_hold * sigma) - w * lp_massive_wrap_weight(-mu_hold, sigma);
-  double l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
-  double weight = (p->M + p->lambda_string * lp_massive_hanging_length(p, s[LP_THETA], l)) * p->g;
-  *down = weight - hi;
-  *up = lo - weight;
+  lp_massive_hold_margins(p, s, lp_links_static_light_tension(p, s), mu_hold, down, up);
 }
 
 static lp_heavy_mode mode_from_rest(const lp_reduced_params *p, const double *s) {
-  if (p->heavy_fixed)
-    return LP_HEAVY_STUCK;
-  if (p->sw.sticking) {
-    double down, up;
-    hold_margins(p, s, p->mu_static, &down, &up);
-    if (down <= 0 && up <= 0)
-      return LP_HEAVY_STUCK;
-  }
-  if (p->sw.friction_direction == LP_FRICTION_FIXED)
-    return LP_HEAVY_SLIP_DOWN;
-  if (lp_links_heavy_accel(p, LP_HEAVY_SLIP_DOWN, s, NULL, NULL) < 0)
-    return LP_HEAVY_SLIP_DOWN;
-  if (lp_links_heavy_accel(p, LP_HEAVY_SLIP_UP, s, NULL, NULL) > 0)
-    return LP_HEAVY_SLIP_UP;
-  return LP_HEAVY_STUCK; /* neither direction of slip is consistent */
+  return lp_variant_mode_from_rest(&lp_variant_links, p, s);
 }
 
 double lp_links_energy(const lp_reduced_params *p, lp_heavy_mode mode, const double *s) {

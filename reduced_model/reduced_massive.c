@@ -126,41 +126,25 @@ int lp_massive_rhs(const lp_reduced_params *p, lp_heavy_mode mode, const double 
   return 0;
 }
 
-void lp_massive_hold_range(const lp_reduced_params *p, const double *s, double mu_hold, double *lo,
-                           double *hi) {
-  double tr = lp_massive_static_light_tension(p, s);
+void lp_massive_hold_margins(const lp_reduced_params *p, const double *s, double tension_light,
+                             double mu_hold, double *down, double *up) {
   double sigma = lp_wrap_angle(s[LP_THETA]);
   double w = p->lambda_string * p->r * p->g;
-  *hi = tr * exp(mu_hold * sigma) - w * lp_massive_wrap_weight(mu_hold, sigma);
-  *lo = tr * exp(-mu_hold * sigma) - w * lp_massive_wrap_weight(-mu_hold, sigma);
-}
-
-static void hold_margins(const lp_reduced_params *p, const double *s, double mu_hold, double *down,
-                         double *up) {
-  double lo, hi;
-  lp_massive_hold_range(p, s, mu_hold, &lo, &hi);
+  double hi = tension_light * exp(mu_hold * sigma) - w * lp_massive_wrap_weight(mu_hold, sigma);
+  double lo = tension_light * exp(-mu_hold * sigma) - w * lp_massive_wrap_weight(-mu_hold, sigma);
   double l = lp_free_length(p, s[LP_THETA], s[LP_Y]);
   double weight = (p->M + p->lambda_string * lp_massive_hanging_length(p, s[LP_THETA], l)) * p->g;
   *down = weight - hi;
   *up = lo - weight;
 }
 
+static void hold_margins(const lp_reduced_params *p, const double *s, double mu_hold, double *down,
+                         double *up) {
+  lp_massive_hold_margins(p, s, lp_massive_static_light_tension(p, s), mu_hold, down, up);
+}
+
 static lp_heavy_mode mode_from_rest(const lp_reduced_params *p, const double *s) {
-  if (p->heavy_fixed)
-    return LP_HEAVY_STUCK;
-  if (p->sw.sticking) {
-    double down, up;
-    hold_margins(p, s, p->mu_static, &down, &up);
-    if (down <= 0 && up <= 0)
-      return LP_HEAVY_STUCK;
-  }
-  if (p->sw.friction_direction == LP_FRICTION_FIXED)
-    return LP_HEAVY_SLIP_DOWN;
-  if (lp_massive_heavy_accel(p, LP_HEAVY_SLIP_DOWN, s, NULL, NULL) < 0)
-    return LP_HEAVY_SLIP_DOWN;
-  if (lp_massive_heavy_accel(p, LP_HEAVY_SLIP_UP, s, NULL, NULL) > 0)
-    return LP_HEAVY_SLIP_UP;
-  return LP_HEAVY_STUCK; /* neither direction of slip is consistent */
+  return lp_variant_mode_from_rest(&lp_variant_massive, p, s);
 }
 
 double lp_massive_energy(const lp_reduced_params *p, lp_heavy_mode mode, const double *s) {

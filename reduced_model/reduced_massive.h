@@ -31,10 +31,12 @@ int lp_massive_rhs(const lp_reduced_params *p, lp_heavy_mode mode, const double 
 
 /* The tension at the light side's tangent point with the heavy bob at rest. */
 double lp_massive_static_light_tension(const lp_reduced_params *p, const double *s);
-/* The range of the hanging side's weight the rod holds at rest with mu_hold:
- * [*lo, *hi] in N (the static capstan of a heavy string). */
-void lp_massive_hold_range(const lp_reduced_params *p, const double *s, double mu_hold, double *lo,
-                           double *hi);
+/* The hanging side's weight against the range [lo, hi] the rod holds at
+ * rest with mu_hold, given the light side's tension at the tangent point (N;
+ * the static capstan of a heavy string): *down = weight - hi, *up = lo -
+ * weight. The links variant's too, with its own light side. */
+void lp_massive_hold_margins(const lp_reduced_params *p, const double *s, double tension_light,
+                             double mu_hold, double *down, double *up);
 
 /* Kinetic plus potential energy of bobs and string, J (heights from the rod
  * axis). Constant at mu = 0; y_dot is taken as 0 when stuck. */

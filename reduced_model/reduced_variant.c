@@ -31,3 +31,22 @@ void lp_reduced_light_bob4(const lp_reduced_params *p, const double *s, double l
   *theta = s[LP_THETA];
   *theta_dot = s[LP_THETA_DOT];
 }
+
+lp_heavy_mode lp_variant_mode_from_rest(const lp_reduced_variant *v, const lp_reduced_params *p,
+                                        const double *s) {
+  if (p->heavy_fixed)
+    return LP_HEAVY_STUCK;
+  if (p->sw.sticking) {
+    double down, up;
+    v->hold_margins(p, s, p->mu_static, &down, &up);
+    if (down <= 0 && up <= 0)
+      return LP_HEAVY_STUCK;
+  }
+  if (p->sw.friction_direction == LP_FRICTION_FIXED)
+    return LP_HEAVY_SLIP_DOWN;
+  if (v->heavy_accel(p, LP_HEAVY_SLIP_DOWN, s, NULL, NULL) < 0)
+    return LP_HEAVY_SLIP_DOWN;
+  if (v->heavy_accel(p, LP_HEAVY_SLIP_UP, s, NULL, NULL) > 0)
+    return LP_HEAVY_SLIP_UP;
+  return LP_HEAVY_STUCK; /* neither direction of slip is consistent */
+}

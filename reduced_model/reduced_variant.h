@@ -55,6 +55,12 @@ typedef struct lp_reduced_variant {
   int has_sensitivities;
 } lp_reduced_variant;
 
+/* The mode the heavy bob takes from rest by v's hold margins (stuck where
+ * sticking is on and mu_static holds it both ways) and v's acceleration in
+ * each direction of slip; the massive and links variants' mode_from_rest. */
+lp_heavy_mode lp_variant_mode_from_rest(const lp_reduced_variant *v, const lp_reduced_params *p,
+                                        const double *s);
+
 extern const lp_reduced_variant lp_variant_eq21;
 extern const lp_reduced_variant lp_variant_massive;
 extern const lp_reduced_variant lp_variant_links;
