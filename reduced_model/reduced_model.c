@@ -501,12 +501,13 @@ static int state_finite(const double *y, int n) {
  * stage that overshoots into the non-finite region (l < 0 as the string winds
  * fully; preset links, a trial stage of a large first step after an event):
  * ARKODE's ERK has no recovery from a failed rhs. The run then goes on with
- * CVODE, which has (STEP_RESTARTED), from ERK's last accepted state r->t. That
- * may lie past tout, the output time being integrated to: the loop then
- * writes tout's row from it. Where it lies past the output time after tout as
- * well, CVODE would start ahead of a time still to be written and refuse to
- * go back: the run goes on from the last state the loop holds instead
- * (t_held, r->s: the last output time or event). */
+ * CVODE, which has (STEP_RESTARTED), from the last state the loop holds
+ * (t_held, r->s: the last output time or event), not from the state ERK
+ * returns with its failure: that one can lie past tout, so that tout's row
+ * would hold a later state than its time says, and going on from it put the
+ * light bob's winding 0.2 to 0.3 ms late against a CVODE run at 1e-12
+ * (ctest sim.dp_fallback_winds_as_cvode), where going on from t_held agrees
+ * to 1 us. */
 static int run_advance(run *r, double tout, int *status, int *found) {
   lp_integrator *ig = &r->ws->ig;
   lp_error *err = r->err;
@@ -529,11 +530,7 @@ static int run_advance(run *r, double tout, int *status, int *found) {
     lp_error_clear(err);
     r->c.rhs_failed = 0;
     r->method = LP_METHOD_CVODE;
-    if (r->traj && r->t >= tout + r->sc->output_dt)
-      r->t = t_held;
-    else
-      for (int i = 0; i < r->n; i++)
-        r->s[i] = y[i];
+    r->t = t_held;
     lp_summary_add(r->sum, "cvode_from", r->t, "s");
     if (lp_integrator_start(ig, r->method, &r->prob, r->t, r->s, err) != LP_OK)
       return STEP_FAILED;

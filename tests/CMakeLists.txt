@@ -52,6 +52,10 @@ foreach(case scenario trajectory tracker drop_table utf16 nul)
   add_test(NAME input.text_${case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/text_files.py
                                            ${LP} ${PROJECT_SOURCE_DIR} ${case})
 endforeach()
+# Dormand-Prince's hand-over to CVODE where the light bob winds fully: the
+# winding and the rows of a CVODE run at 1e-12.
+add_test(NAME sim.dp_fallback_winds_as_cvode
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fallback_cases.py ${LP})
 # Progress lines only on a terminal: none with stderr to a file, none with --quiet.
 foreach(case fit uncertainty sweep study bench)
   add_test(NAME output.progress_${case} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress_cases.sh ${LP}
