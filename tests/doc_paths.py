@@ -58,7 +58,7 @@ def main():
             name = m.group(1).rstrip(".")
             if "*" in name or "{" in name:
                 continue
-            # a program built from a source of that name (tests/reduced/links_bench)
+            # a program built from a source of that name (tests/multibody/mb_free_string)
             if not any(os.path.exists(os.path.join(root, name + ext)) for ext in ("", ".c")):
                 missing.append("%s: names %s" % (rel, name))
         if doc:
