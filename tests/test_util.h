@@ -10,7 +10,14 @@
 
 #include "scenario.h"
 
+/* Failures so far. Where a test's checks sit in more than one file (the
+ * reduced tests and tests/reduced/reduced_check.c), TEST_FAILURES_SHARED, which
+ * that library's target passes on, makes them one count: reduced_check.c holds it. */
+#ifdef TEST_FAILURES_SHARED
+extern int test_failures;
+#else
 static int test_failures = 0;
+#endif
 
 #define EXPECT(cond, ...)                                                                          \
   do {                                                                                             \
@@ -45,25 +52,41 @@ static int test_failures = 0;
       test_failures++;                                                                             \
   } while (0)
 
-/* Builds a scenario from a base and "section.key=value" strings; aborts the
- * test on a rejected value (a test bug). */
-static inline void test_scenario(lp_scenario *sc, lp_base base, int n, ...) {
+/* Builds a scenario from a base and n "section.key=value" strings in an
+ * array; aborts the test on a rejected value (a test bug). */
+static inline void test_scenario_list(lp_scenario *sc, lp_base base, int n,
+                                      const char *const *sets) {
   static lp_scenario_builder b;
   lp_error err;
   lp_error_clear(&err);
   lp_builder_init(&b, base);
-  va_list ap;
-  va_start(ap, n);
   for (int i = 0; i < n; i++)
-    if (lp_builder_set(&b, va_arg(ap, const char *), i + 1, &err) != 0)
+    if (lp_builder_set(&b, sets[i], i + 1, &err) != 0)
       break;
-  va_end(ap);
   if (err.code == 0)
     lp_builder_finish(&b, sc, &err);
   if (err.code != 0) {
     fprintf(stderr, "test scenario rejected: %s\n", err.msg);
     exit(2);
   }
+}
+
+/* The most strings test_scenario takes. */
+#define TEST_SCENARIO_MAX_SETS 32
+
+/* test_scenario_list with the strings as arguments. */
+static inline void test_scenario(lp_scenario *sc, lp_base base, int n, ...) {
+  const char *sets[TEST_SCENARIO_MAX_SETS];
+  if (n > TEST_SCENARIO_MAX_SETS) {
+    fprintf(stderr, "test_scenario: %d strings, at most %d\n", n, TEST_SCENARIO_MAX_SETS);
+    exit(2);
+  }
+  va_list ap;
+  va_start(ap, n);
+  for (int i = 0; i < n; i++)
+    sets[i] = va_arg(ap, const char *);
+  va_end(ap);
+  test_scenario_list(sc, base, n, sets);
 }
 
 static inline int test_finish(const char *name) {

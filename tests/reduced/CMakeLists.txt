@@ -4,10 +4,16 @@
 # other. The fixtures stay in tests/fixtures; test_util.h and rope_exact.h in tests/.
 set(LP_TESTS_DIR ${PROJECT_SOURCE_DIR}/tests)
 set(LP_FIXTURES ${LP_TESTS_DIR}/fixtures)
+# reduced_check.c: what the tests share (one failure count, the workspace and
+# method, the fixture tables, the closed forms and the checks that more than
+# one preset makes); TEST_FAILURES_SHARED makes test_util.h's count its one.
+add_library(lp_reduced_check STATIC reduced_check.c)
+target_include_directories(lp_reduced_check PUBLIC ${LP_TESTS_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lp_reduced_check PUBLIC TEST_FAILURES_SHARED)
+target_link_libraries(lp_reduced_check PUBLIC lp_reduced lp_core m)
 function(lp_reduced_test name)
   add_executable(${name} ${name}.c)
-  target_link_libraries(${name} PRIVATE lp_compare lp_reduced lp_core)
-  target_include_directories(${name} PRIVATE ${LP_TESTS_DIR})
+  target_link_libraries(${name} PRIVATE lp_reduced_check lp_compare lp_reduced lp_core)
 endfunction()
 
 lp_reduced_test(test_reduced_script)

@@ -8,8 +8,8 @@
 #include <string.h>
 
 #include "integrator.h"
+#include "reduced_check.h"
 #include "reduced_eq21.h"
-#include "test_util.h"
 #include "traj.h"
 
 static int decay(double t, const double *y, double *dy, void *u) {
@@ -47,12 +47,8 @@ int main(int argc, char **argv) {
   const char *path = argc > 1 ? argv[1] : "tests/fixtures/initial_step_scipy.csv";
   const char *cols[] = {"problem", "rtol", "atol", "order", "h"};
   lp_traj fx;
-  lp_error err;
-  lp_error_clear(&err);
-  if (lp_table_read_csv(&fx, path, cols, 5, NULL, &err)) {
-    fprintf(stderr, "%s\n", err.msg);
+  if (rc_read_fixture(&fx, path, cols, 5))
     return 1;
-  }
   lp_scenario sc;
   test_scenario(&sc, LP_BASE_SCRIPT, 0);
   lp_reduced_params script;

@@ -10,25 +10,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "reduced_check.h"
 #include "reduced_eq21.h"
-#include "reduced_model.h"
-#include "test_util.h"
-
-static lp_reduced_workspace ws;
-static lp_method method = LP_METHOD_CVODE;
-
-static int run(const lp_scenario *sc, lp_traj *tr, lp_run_summary *sum) {
-  lp_error err;
-  lp_error_clear(&err);
-  if (tr && lp_reduced_traj_init(tr, &err))
-    return -1;
-  lp_scenario with_method = *sc;
-  with_method.reduced.method = method;
-  int rc = lp_reduced_run(&ws, &with_method, tr, sum, &err);
-  if (rc)
-    fprintf(stderr, "run failed: %s\n", err.msg);
-  return rc;
-}
 
 static void angular_momentum_at_zero_g(void) {
   lp_scenario sc;
@@ -37,10 +20,8 @@ static void angular_momentum_at_zero_g(void) {
                 "run.t_end=0.5", "run.output_dt=0.001");
   lp_traj tr;
   lp_run_summary sum;
-  if (run(&sc, &tr, &sum)) {
-    EXPECT(0, "g = 0 run failed");
+  if (rc_run_or_fail(&sc, &tr, &sum, "g = 0 run failed"))
     return;
-  }
   double h0 = 0, worst = 0, lmin = INFINITY, lmax = 0;
   for (size_t r = 0; r < tr.nrows; r++) {
     double l = lp_traj_at(&tr, r, LP_COL_FREE_LENGTH);
@@ -54,25 +35,6 @@ static void angular_momentum_at_zero_g(void) {
   EXPECT(lmax / lmin > 1.2, "free length should change by > 20%% (%.4g..%.4g m)", lmin, lmax);
   EXPECT_NEAR(worst, 0, 1e-6, "g = 0: max |l^2 theta_dot / h0 - 1|");
   lp_traj_free(&tr);
-}
-
-/* Period from the downward zero crossings of theta (linear interpolation). */
-static double measured_period(const lp_traj *tr, int *crossings) {
-  double first = -1, last = -1;
-  int n = 0;
-  for (size_t r = 1; r < tr->nrows; r++) {
-    double a = lp_traj_at(tr, r - 1, LP_COL_THETA), b = lp_traj_at(tr, r, LP_COL_THETA);
-    if (a > 0 && b <= 0) {
-      double ta = lp_traj_at(tr, r - 1, LP_COL_T), tb = lp_traj_at(tr, r, LP_COL_T);
-      double tc = ta + (tb - ta) * a / (a - b);
-      if (first < 0)
-        first = tc;
-      last = tc;
-      n++;
-    }
-  }
-  *crossings = n;
-  return n > 1 ? (last - first) / (n - 1) : NAN;
 }
 
 /* K(k) = pi / (2 AGM(1, sqrt(1 - k^2))). */
@@ -102,23 +64,14 @@ static void pendulum(double theta0, int large) {
                 tend, "run.output_dt=0.0001", "reduced.rtol=1e-10", "reduced.atol=1e-12");
   lp_traj tr;
   lp_run_summary sum;
-  if (run(&sc, &tr, &sum)) {
-    EXPECT(0, "pendulum run failed");
+  if (rc_run_or_fail(&sc, &tr, &sum, "pendulum run failed"))
     return;
-  }
   int n;
-  double got = measured_period(&tr, &n);
+  double got = rc_measured_period(&tr, &n);
   EXPECT(n >= 4, "pendulum crossed zero %d times", n);
   EXPECT_REL(got, period, 1e-3,
              large ? "pendulum period, theta0 = 2 rad (elliptic K)" : "pendulum period, small");
   lp_traj_free(&tr);
-}
-
-/* Heavy bob acceleration from heavy_y(t) = a t^2 / 2 (constant from rest). */
-static double mean_accel(const lp_scenario *sc, lp_run_summary *sum) {
-  if (run(sc, NULL, sum))
-    return NAN;
-  return -2 * sum->final_drop / (sc->t_end * sc->t_end);
 }
 
 static void atwood_and_capstan(void) {
@@ -127,12 +80,12 @@ static void atwood_and_capstan(void) {
   lp_run_summary sum;
   test_scenario(&sc, LP_BASE_EXPERIMENT, 6, "release.theta0=0", "rod.mu=0", "rod.mu_static=0",
                 "string.mass=0", "string.linear_density=0", "run.t_end=0.2");
-  EXPECT_REL(mean_accel(&sc, &sum), -g * (M - m) / (M + m), 1e-6, "Atwood, mu = 0");
+  EXPECT_REL(rc_mean_accel(&sc, &sum), capstan_accel(g, M, m, 1), 1e-6, "Atwood, mu = 0");
 
   const double mu = 0.257, e = exp(mu * M_PI);
   test_scenario(&sc, LP_BASE_EXPERIMENT, 4, "release.theta0=0", "string.mass=0",
                 "string.linear_density=0", "run.t_end=0.2");
-  EXPECT_REL(mean_accel(&sc, &sum), -g * (M - m * e) / (M + m * e), 1e-6,
+  EXPECT_REL(rc_mean_accel(&sc, &sum), capstan_accel(g, M, m, e), 1e-6,
              "capstan, mu = 0.257, wrap pi");
 }
 
@@ -147,14 +100,14 @@ static void holding_boundary(void) {
     lp_run_summary sum;
     test_scenario(&sc, LP_BASE_EXPERIMENT, 6, "release.theta0=0", "string.mass=0",
                   "string.linear_density=0", "rod.mu_static=0.3", mset, "run.t_end=0.5");
-    double a = mean_accel(&sc, &sum);
+    double a = rc_mean_accel(&sc, &sum);
     if (side < 0) {
       EXPECT(sum.final_drop == 0, "M/m = e^{mu_s pi}(1 - 1e-9) must hold: drop %.3g m",
              sum.final_drop);
       printf("ok   held just below the holding ratio: drop %g m\n", sum.final_drop);
     } else {
       double e = exp(mu * M_PI);
-      EXPECT_REL(a, -g * (M - m * e) / (M + m * e), 1e-6,
+      EXPECT_REL(a, capstan_accel(g, M, m, e), 1e-6,
                  "just above the holding ratio: kinetic capstan");
     }
   }
@@ -163,7 +116,7 @@ static void holding_boundary(void) {
   lp_run_summary sum;
   test_scenario(&sc, LP_BASE_EXPERIMENT, 6, "reduced.preset=paper", "release.theta0=0",
                 "string.mass=0", "string.linear_density=0", "bobs.M=0.005", "run.t_end=0.1");
-  run(&sc, NULL, &sum);
+  rc_run(&sc, NULL, &sum);
   EXPECT(sum.final_drop < 0, "paper preset below the holding ratio: the heavy bob rises (%.4g)",
          sum.final_drop);
 }
@@ -198,27 +151,14 @@ static void mu_zero_printed_is_an_error(void) {
   test_scenario(&sc, LP_BASE_SCRIPT, 1, "rod.mu=0");
   lp_error err;
   lp_error_clear(&err);
-  int rc = lp_reduced_run(&ws, &sc, NULL, &sum, &err);
+  int rc = lp_reduced_run(&rc_ws, &sc, NULL, &sum, &err);
   EXPECT(rc == 3 && strstr(err.msg, "0/0"), "printed eq. 21 at mu = 0: rc %d, '%s'", rc, err.msg);
 }
 
 int main(int argc, char **argv) {
-  lp_error err;
-  lp_error_clear(&err);
-  if (argc > 1) {
-    int known = 0;
-    for (lp_method m = LP_METHOD_CVODE; m <= LP_METHOD_ARKODE_DP; m++)
-      if (strcmp(argv[1], lp_method_name(m)) == 0) {
-        method = m;
-        known = 1;
-      }
-    if (!known) {
-      fprintf(stderr, "test_reduced_analytic: unknown method %s\n", argv[1]);
-      return 2;
-    }
-  }
-  if (lp_reduced_workspace_init(&ws, &err))
-    return 1;
+  int rc = rc_start("test_reduced_analytic", argc > 1 ? argv[1] : NULL, LP_METHOD_CVODE);
+  if (rc)
+    return rc;
   angular_momentum_at_zero_g();
   pendulum(0.01, 0);
   pendulum(2.0, 1);
@@ -226,6 +166,5 @@ int main(int argc, char **argv) {
   holding_boundary();
   light_tension_at_large_wrap();
   mu_zero_printed_is_an_error();
-  lp_reduced_workspace_free(&ws);
-  return test_finish("test_reduced_analytic");
+  return rc_finish("test_reduced_analytic");
 }

@@ -19,6 +19,8 @@
 #include "thick_wrap.h"
 
 static lp_reduced_workspace ws;
+static const char *method;  /* the integrator's name, argv[1] or cvode */
+static char method_set[64]; /* "reduced.method=<method>" */
 
 static void run(lp_scenario *sc, lp_traj *tr, lp_run_summary *sum) {
   lp_error err;
@@ -29,14 +31,12 @@ static void run(lp_scenario *sc, lp_traj *tr, lp_run_summary *sum) {
   }
 }
 
-static void drag_atwood(const char *method) {
-  char m[64];
-  snprintf(m, sizeof m, "reduced.method=%s", method);
+static void drag_atwood(void) {
   lp_scenario sc;
   /* air 200 kg/m^3 so that the drag matters within 0.3 s (v_t = 2.3 m/s) */
-  test_scenario(&sc, LP_BASE_EXPERIMENT, 10, m, "release.theta0=0", "rod.mu=0", "rod.mu_static=0",
-                "string.mass=0", "string.linear_density=0", "air.drag=true", "air.density=200",
-                "run.t_end=0.3", "reduced.rtol=1e-10");
+  test_scenario(&sc, LP_BASE_EXPERIMENT, 10, method_set, "release.theta0=0", "rod.mu=0",
+                "rod.mu_static=0", "string.mass=0", "string.linear_density=0", "air.drag=true",
+                "air.density=200", "run.t_end=0.3", "reduced.rtol=1e-10");
   sc.reduced.atol = 1e-12;
   double rl = lp_bob_radius(sc.light_mass, sc.light_radius, sc.bob_density);
   double rh = lp_bob_radius(sc.heavy_mass, sc.heavy_radius, sc.bob_density);
@@ -68,15 +68,13 @@ static void drag_atwood(const char *method) {
   lp_traj_free(&tr);
 }
 
-static void drag_pendulum(const char *method) {
-  char m[64];
-  snprintf(m, sizeof m, "reduced.method=%s", method);
+static void drag_pendulum(void) {
   lp_scenario sc;
   /* heavy bob held, a 1 um rod (the free length stays 0.5 m to 1e-5), a
    * massless string: the light bob swings from the horizontal */
-  test_scenario(&sc, LP_BASE_EXPERIMENT, 10, m, "reduced.heavy_fixed=true", "rod.radius=1e-6",
-                "string.mass=0", "string.linear_density=0", "air.drag=true", "air.density=20",
-                "run.t_end=0.6", "run.output_dt=1e-4", "reduced.rtol=1e-11");
+  test_scenario(&sc, LP_BASE_EXPERIMENT, 10, method_set, "reduced.heavy_fixed=true",
+                "rod.radius=1e-6", "string.mass=0", "string.linear_density=0", "air.drag=true",
+                "air.density=20", "run.t_end=0.6", "run.output_dt=1e-4", "reduced.rtol=1e-11");
   sc.reduced.atol = 1e-13;
   double kl = lp_drag_sphere_k(sc.air_density, sc.bob_cd,
                                lp_bob_radius(sc.light_mass, sc.light_radius, sc.bob_density));
@@ -103,13 +101,11 @@ static void drag_pendulum(const char *method) {
   lp_traj_free(&tr);
 }
 
-static void thick_wrap(const char *method) {
-  char m[64];
-  snprintf(m, sizeof m, "reduced.method=%s", method);
+static void thick_wrap(void) {
   lp_scenario sc;
   /* heavy bob held, no gravity, the light bob thrown round the rod: it winds
    * more than three turns (wrap pi/2 to beyond 7 pi) */
-  test_scenario(&sc, LP_BASE_EXPERIMENT, 9, m, "reduced.heavy_fixed=true", "run.g=0",
+  test_scenario(&sc, LP_BASE_EXPERIMENT, 9, method_set, "reduced.heavy_fixed=true", "run.g=0",
                 "string.thick_wrap=true", "string.radius=0.0005", "release.theta_dot0=20",
                 "run.t_end=1.2", "run.output_dt=2e-4", "reduced.rtol=1e-10");
   sc.reduced.atol = 1e-12;
@@ -153,14 +149,15 @@ static void thick_wrap(const char *method) {
 }
 
 int main(int argc, char **argv) {
-  const char *method = argc > 1 ? argv[1] : "cvode";
+  method = argc > 1 ? argv[1] : "cvode";
+  snprintf(method_set, sizeof method_set, "reduced.method=%s", method);
   lp_error err;
   lp_error_clear(&err);
   if (lp_reduced_workspace_init(&ws, &err) != 0)
     return 2;
-  drag_atwood(method);
-  drag_pendulum(method);
-  thick_wrap(method);
+  drag_atwood();
+  drag_pendulum();
+  thick_wrap();
   lp_reduced_workspace_free(&ws);
   return test_finish("reduced.hypotheses");
 }

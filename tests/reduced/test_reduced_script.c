@@ -5,8 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "reduced_check.h"
 #include "reduced_model.h"
-#include "test_util.h"
 
 static void run_case(const lp_traj *fx, size_t row, const char *method) {
   char sets[6][96];
@@ -50,12 +50,8 @@ int main(int argc, char **argv) {
   const char *cols[] = {"mass_ratio", "mu",          "rod_radius", "theta0",
                         "t_end",      "heavy_y_end", "theta_end"};
   lp_traj fx;
-  lp_error err;
-  lp_error_clear(&err);
-  if (lp_table_read_csv(&fx, path, cols, 7, NULL, &err)) {
-    fprintf(stderr, "%s\n", err.msg);
+  if (rc_read_fixture(&fx, path, cols, 7))
     return 1;
-  }
   EXPECT(fx.nrows >= 6, "fixture has %zu parameter sets, want at least 6", fx.nrows);
   for (size_t r = 0; r < fx.nrows; r++) {
     run_case(&fx, r, "cvode");
