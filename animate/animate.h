@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The string seen winding: one run or two overlaid, drawn with libgd frame by
  * frame and written as an animated GIF (lp animate, lp validate). Each frame
  * shows the rod to scale (with an inset that zooms on the wound turns when

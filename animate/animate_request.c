@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A whole animation from a request: the scenario's rod and string, the
  * options, the runs' labels; shared by lp animate and liblp's lp_animate. */
 #include <math.h>

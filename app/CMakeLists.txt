@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # lp, the command line: option tables, printing, one file per command, per
 # study and per benchmark. It links the library's modules directly; liblp's
 # public API (include/lp/lp.h) is for programs and Python, not a way in.

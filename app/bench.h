@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What lp bench's benchmarks share: a clock, medians over repeats, the
  * machine's name. Speed is reported as medians and as ratios taken in one
  * invocation, so that a noisy machine affects both sides alike. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp bench fit: what a fit and a Monte Carlo cost, in one invocation, so that
  * the ratios hold on a noisy machine: the reduced model's trajectory fit with
  * 1, 2 and 3 free parameters (its cost per parameter), CVODES sensitivities

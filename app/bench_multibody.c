@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp bench multibody: the chain's cost per ODE step against N, and the
  * default looping run whole. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp bench reduced: the reduced model's cost per run with each method, and
  * against SciPy's solve_ivp and Octave's ode45 on the same equations (the
  * installed bench/ scripts), in one invocation. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp bench sweep: sweep throughput on 1 and 2 threads with each reduced
  * method, and the peak memory of whole sweeps against their size. */
 #include <math.h>

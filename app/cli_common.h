@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What the commands share: their declarations, the error report with its
  * exit code, the progress line, and printing a file the command wrote. */
 #ifndef LP_CLI_COMMON_H

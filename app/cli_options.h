@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The command line's one option parser. Every command declares its options
  * once, in a table: the name, the kind of value and its bounds, where the
  * value goes in the command's options struct, its help line, its default

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp animate: one trajectory or two overlaid (reduced and chain) as an
  * animated GIF. The files do not say which rod and string they ran with, so
  * the scenario options (the run's --scenario and --set) give the rod radius,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp bench: timing runs, written to results/bench/ with the machine they ran
  * on, one file per benchmark (bench_reduced.c, bench_sweep.c,
  * bench_multibody.c, bench_fit.c). Not part of the tests. */

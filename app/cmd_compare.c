@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp compare A.csv B.csv: the divergence between any two runs. */
 #include <cjson/cJSON.h>
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp fit: measured data in (trajectory CSVs, Tracker exports, drop tables),
  * any bounded set of scenario keys fitted by weighted least squares, for
  * either model (experiment/fit_task.c); the values with their standard

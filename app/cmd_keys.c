@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp keys: every scenario key with its default (the published script's
  * setup) and its unit and meaning. */
 #include <stdio.h>

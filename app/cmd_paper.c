@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp paper: the report's table reproduced side by side.
  *
  * paper-code runs on the published script's setup (rod 0.0003 m, theta0 =

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp reduced and lp multibody: one model on one scenario, the summary on
  * stdout, the trajectory, the JSON summary and (multibody) the chain's node
  * positions where asked. */

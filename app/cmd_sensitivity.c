@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp sensitivity: how the heavy bob's drop at arrest answers each input:
  * d(drop)/d(key), the elasticity (key / drop) d(drop)/d(key) and d(arrest
  * time)/d(key), for every physical key or those given; --check adds the

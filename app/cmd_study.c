@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp study: the studies whose results are committed in results/, each in
  * its own file: mass-ratio (study_mass_ratio.c), massive-string
  * (study_massive_string.c) and experiment (study_experiment.c, a command of

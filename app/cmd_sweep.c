@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp sweep: a parameter grid in parallel, deterministic (rows in point
  * order whatever the thread count), shardable (--shard K/N, joined by lp
  * sweep merge) and resumable (runner/sweep_shard.c). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp uncertainty: stated input uncertainties propagated by Monte Carlo
  * (experiment/uncertainty.c): the mean, standard deviation and 5-95% band of
  * the drop at arrest, the linear propagation from CVODES sensitivities

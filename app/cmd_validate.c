@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp validate: the reduced model against the multibody chain on one scenario,
  * with the divergence report and a plot; --ablate flips each assumption
  * switch of the reduced model alone and says which one costs the most. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Every command's options and its definition, in one table per command: the
  * option's name, kind, bounds, default, unit and help are declared once,
  * here, and the parser, lp CMD --help, the man page and the completion all

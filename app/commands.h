@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The commands' option structs (what each command's option table fills)
  * and the functions that do each command's work. One struct per command;
  * commands.c holds the tables and the definitions, cmd_*.c the work. */

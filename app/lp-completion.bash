@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bash completion for lp, the looping-pendulum harness. Installed as
 # share/bash-completion/completions/lp. It asks lp itself (lp __complete)
 # for the commands and each command's options, so it never falls out of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp: the looping-pendulum harness. One executable, one command per job;
  * every command's options live in its own table (cli_options.h). */
 #include <signal.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What lp study's studies share: their options, running a sweep of the
  * study's own into its folder, and reading cells of its output. */
 #ifndef LP_STUDY_H

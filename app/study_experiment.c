@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp study experiment: what the report's own experiment (its 24 trials,
  * reference/paper_table.csv) supports. Every hypothesis, alone and in pairs,
  * in each model that has it, is fitted to the 24 trials by weighted least

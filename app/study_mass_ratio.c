@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp study mass-ratio: the report's research question, the drop against
  * M/m from 4 to 40, both models on the experiment, with its four points. */
 #include <math.h>

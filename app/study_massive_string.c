@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp study massive-string: string mass from 0.01 m to 10 m (log) crossed
  * with M/m: where the report's rod-like string treatment (Ms/3 inertia, Ms/2
  * torque; preset corrected), the massive preset (a straight heavy string) and

@@ -1,3 +1,4 @@
+% SPDX-License-Identifier: GPL-3.0-or-later
 % The published script's equations through GNU Octave's ode45 at
 % rtol = atol = 1e-8 over 0.3 s, timed for `lp bench reduced`:
 %   octave --no-gui --quiet bench/bench_octave.m RUNS

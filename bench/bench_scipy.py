@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The published script's equations through SciPy's solve_ivp RK45 at
 rtol = atol = 1e-8 over 0.3 s, timed for `lp bench reduced`.
 Prints "BENCH <microseconds per run> <rhs evaluations>"."""

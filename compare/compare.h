@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Divergence between two trajectories (any two runs of either model): both
  * are linearly interpolated onto one uniform time grid over their overlap,
  * then compared channel by channel, by the light bob's path, and by events. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* PNG figures through PLplot's cairo driver: panels of line, point and
  * error-bar series. Written to a temporary file and renamed into place. */
 #ifndef LP_PLOT_H

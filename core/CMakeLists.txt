@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_library(lp_core STATIC lp_error.c scenario_keys.c scenario_defaults.c
                            scenario_builder.c scenario_rules.c scenario_request.c paths.c
                            data_dir.c text_file.c traj.c atomic_file.c summary.c csv_out.c csv_in.c

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Output files appear whole or not at all: written under a temporary name in
  * the target's directory, then renamed over it. */
 #ifndef LP_ATOMIC_FILE_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Reading any CSV into text cells with libcsv (sweep journals and shards,
  * whose rows mix numbers, statuses and messages). */
 #ifndef LP_CSV_IN_H

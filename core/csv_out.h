@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Writing result tables as CSV: text cells through libcsv's quoting, numbers
  * as they are, a missing number as an empty cell. Atomic like every output. */
 #ifndef LP_CSV_OUT_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* dladdr is a GNU extension. */
 #define _GNU_SOURCE
 #include "data_dir.h"

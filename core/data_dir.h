@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Where the harness's data lives (the shipped scenarios, the report's
  * reference table, the example data, the benchmark scripts): the folder
  * share/looping-pendulum beside the installed program and library, found

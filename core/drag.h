@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Quadratic air drag on the bobs and on the string: pure functions that both
  * models call. SI units: kg, m, s, N; densities kg/m^3.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Error reporting shared by every module: a code that becomes the process exit
  * status and one message that names what went wrong and where. */
 #ifndef LP_ERROR_H

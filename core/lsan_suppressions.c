@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* LeakSanitizer's suppressions for the programs (lp and the test drivers
  * that draw): the caches that fontconfig, pango and glib keep under PLplot's
  * cairo driver, and the driver PLplot dlopens and never closes, are not

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Output folders: made with their parents, and file names joined to them. */
 #ifndef LP_PATHS_H
 #define LP_PATHS_H

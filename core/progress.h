@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* How a long job (a sweep, a fit's starts, a Monte Carlo run, a benchmark)
  * says how far it is: the engine calls report(), and whoever runs it decides
  * what to show (the command line draws a line on a terminal and nothing

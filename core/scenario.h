@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The scenario: everything a run needs to know, fixed before the run starts and
  * never changed by it (the model, in MuJoCo's sense). SI units throughout:
  * kg, m, s, rad, N. Angles follow the report: theta is the light bob's string

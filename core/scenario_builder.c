@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Assembling a scenario: the built-in base, then an INI file (inih), then
  * section.key=value assignments, each value parsed by its key's type and
  * remembered with where it came from, so that a rejection names the file and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The two built-in setups (the published script's and the report's
  * experiment) and the presets' switch values. */
 #include "scenario.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The scenario's keys: one table gives every key's section, name, type,
  * place in lp_scenario and one-line doc, and everything that reads, writes or
  * lists keys (the INI loader, --set, lp keys, the fits) goes through it. */

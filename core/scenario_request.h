@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A scenario as a command or a library call asks for it: a built-in base,
  * then a scenario file, then a preset, then section.key=value assignments in
  * order. The CLI and liblp build every scenario through this one function,

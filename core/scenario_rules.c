@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The physical rules a finished scenario obeys. Each names the key whose
  * value breaks it, with where that value came from. */
 #include "scenario.h"

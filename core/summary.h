@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What a run found, in the terms both models share: the events docs/design.md names
  * (arrest, final drop, maximum wrap, free length reaching zero) and the cost. */
 #ifndef LP_SUMMARY_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The text files users give (scenarios, trajectories, Tracker exports, drop
  * tables) as they arrive: a UTF-8 byte-order mark, which Excel's "CSV UTF-8"
  * and Windows Notepad write, is read past; UTF-16 or UTF-32 text, and any

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "thick_wrap.h"
 
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The string's thickness in the wrap (string.thick_wrap): each new turn lies
  * on the last, so the wound radius grows by one string diameter per turn.
  * The rule both models use: a wrapped point at cumulative wrap angle phi

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A trajectory table: named columns of doubles, one row per output time, as
  * docs/design.md's trajectory CSV holds it. Both models fill one; lp compare reads
  * two back. */

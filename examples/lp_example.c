@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Runs the reduced model twice through liblp and compares the runs:
  *   cc lp_example.c $(pkg-config --cflags --libs looping-pendulum) */
 #include <lp/lp.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Measured data, fits, sensitivities and uncertainty: the harness against
 # experiments (GSL's least squares, statistics and random numbers).
 add_library(lp_experiment STATIC data.c data_trajectory.c data_tracker.c data_drop_table.c

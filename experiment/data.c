@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Which kind of measured-data file a path holds, from its content, and the
  * helpers its readers share. */
 #include "data.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Measured data for lp fit: what a model run must reproduce, one datum per
  * measured number, each remembering the file and line it came from. Three
  * kinds of file, told apart by their content (data.c), one reader each:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A drop table: one row per mass ratio, each run as its own scenario
  * (M = mass_ratio x m) and compared by the heavy bob's drop at arrest.
  * Columns: mass_ratio, then the measured values, either

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tracker's delimited-text export (Open Source Physics Tracker, Export >
  * Data: the video-analysis tool the report used), as Tracker writes it:
  *   [#multi:]                    only when several tracks are exported

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Our trajectory CSV as measured data: a header t,<column>[,<column>_sigma]...
  * with any of the model's column names (the fit checks them against the
  * model), then rows. An empty cell is a time at which that column was not

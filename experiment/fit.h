@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Weighted least squares of a model against measured data (GSL's
  * trust-region Levenberg-Marquardt, gsl_multifit_nlinear), from several
  * starts, with the bounds kept by MINUIT's transformation

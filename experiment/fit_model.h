@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A model's predictions of a dataset, and their derivatives with respect to
  * the free parameters: what a least-squares fit, a sensitivity and an
  * uncertainty run all need.

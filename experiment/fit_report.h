@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What lp fit reports: the one-screen summary, the JSON document (docs/design.md's
  * fit --json fields and more) and the figure of the data against the fitted
  * model. */

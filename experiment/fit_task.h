@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One fit as lp fit and liblp's lp_fit_job_run ask for it: the data (files,
  * or tables of columns), the scenario, the free keys and the fit's options
  * in; the fitted model, its result and the summary's description out. The

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* d(arrest drop)/d(key) and the elasticity (key / drop) d(drop)/d(key) of a
  * scenario, for any set of real-valued keys: from CVODES' forward
  * sensitivities for the reduced model (with the jump conditions at its

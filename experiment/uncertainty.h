@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Monte Carlo propagation of stated input uncertainties: every sample is a
  * point of a sweep whose random keys (lp_sweep_add_random) are drawn from
  * the seed and the sample's index alone, so any thread count gives the same

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # liblp: the modules (core, the models, compare, animate, the runner and the
 # experiment) as one shared library with the public API of include/lp/lp.h.
 # The modules stay static libraries in their folders (lp and the tests link

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* liblp's public API (include/lp/lp.h) over the harness's own modules: the
  * same scenario builder, runs, writer, compare and sweep engine as the CLI,
  * so that a program (and the Python package) gets the CLI's numbers, bytes

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* liblp's experiment: fits, sensitivities, Monte Carlo uncertainty and the
  * animation, each through the same task the CLI runs (the experiment's tasks,
  * uncertainty.c, animate_request.c), so that the reports are the CLI's

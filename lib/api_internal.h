@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What liblp's API files share: the public objects' contents and the
  * status helpers. Not installed; the public header is include/lp/lp.h. */
 #ifndef LP_API_INTERNAL_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* liblp's sweeps: lp sweep's grid, run in memory on a pool of threads. */
 #include <stdlib.h>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The ODE world: N capsules joined end to end by ball joints, a sphere bob at
  * each end, a static capsule rod along z. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* chain = beads: each capsule segment's mass lumped half at each of its two
  * joints, the joints held s apart by ODE's double-ball joint (a massless
  * rigid link with a ball joint at each end; one constraint row, where a ball

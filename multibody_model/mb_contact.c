@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Contacts: string segments against the rod through ODE's collision detection
  * (capsule-capsule), with Coulomb friction, no bounce.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* air.drag: quadratic air drag (core/drag.h) on both bobs and on the string,
  * as external forces from the velocities at the start of each (sub)step.
  *

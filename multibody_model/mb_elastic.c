@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* string.elastic: the string's axial elasticity and damping, T = EA e +
  * c de/dt (e the strain, EA in N, c in N s), through the joints' softness
  * (mb_joints_set_softness: ERP = h k / (h k + d), CFM = 1 / (h k + d) with

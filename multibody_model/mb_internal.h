@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Internals of the multibody model, shared by its files:
  *   mb_release.c  the release drape (pure geometry: joint points of the chain)
  *   mb_chain.c    the ODE world: bobs, rod, the chain's accessors; capsule

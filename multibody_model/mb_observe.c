@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Observables in docs/design.md's terms, read from the chain's state. */
 #include <math.h>
 #include <stdlib.h>

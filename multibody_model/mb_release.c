@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The release state: segment sizes and the drape of the chain over the rod. */
 #include <math.h>
 #include <stdlib.h>

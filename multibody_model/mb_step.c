@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One time step: contacts, the joint warm start, the ODE solver, the planar
  * projection, and the blow-up checks. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* string.thick_wrap: the string's thickness in the wrap. Each new turn lies
  * on the last, so the wound radius grows by one string diameter per turn:
  * a joint at cumulative wrap phi (from the heavy side's tangent point,

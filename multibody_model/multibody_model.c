@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The multibody run: steps the chain at a fixed dt, writes docs/design.md's rows at
  * output_dt, detects the heavy bob's arrest, fills the summary. */
 #include "multibody_model.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The looping pendulum as an Open Dynamics Engine chain of capsules over a
  * static rod with Coulomb friction contacts: none of the reduced model's
  * assumptions. Writes the same trajectory columns as the reduced model. */

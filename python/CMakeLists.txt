@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The Python package looping_pendulum (ctypes over liblp). In the build tree
 # it is <build>/python/looping_pendulum, importable with
 # PYTHONPATH=<build>/python; cmake --install puts it under LP_PYTHON_INSTALL_DIR.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_library(lp_reduced STATIC reduced_params.c integrator.c nvector_small.c integrator_cvode.c
                               integrator_arkode_dp.c reduced_model.c)
 target_include_directories(lp_reduced PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One small interface over the SUNDIALS integrators, one file each:
  * integrator_cvode.c (Adams or BDF) and integrator_arkode_dp.c (explicit
  * Dormand-Prince 5(4), the pair of MATLAB's ode45). Created once and reused

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* ARKODE's explicit Dormand-Prince 5(4) pair: the method of MATLAB's ode45,
  * so that the published script can be reproduced with its own integrator.
  * Step control as the explicit codes we are compared with (SciPy's RK45):

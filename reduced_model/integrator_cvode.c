@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* CVODE (linked from CVODES): variable-order Adams (fixed-point iteration,
  * no Jacobian: the reduced model is not stiff) or BDF with a dense Newton
  * solver; with forward sensitivities when the problem asks for them

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Faster kernels for SUNDIALS serial vectors of a handful of elements: the
  * reduced model's state has four, and there the library's general loops and
  * special cases cost more than the arithmetic. Installed into a vector's ops

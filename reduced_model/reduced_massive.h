@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Preset massive: the reduced model with the string's own mass carried
  * through the free light side, the hanging heavy side and the wrap. The
  * derivation and its assumptions are in reduced_massive.c; the functions here

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Runs the reduced model of a scenario: integrates eqs. (6), (21), (22) with
  * SUNDIALS, switches the heavy bob between sliding down, sliding up and
  * sticking at the roots SUNDIALS finds, and reports the events. */

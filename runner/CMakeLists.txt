@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Running the models: one call runs either model on a scenario, and the
 # sweep engine runs grids of them (in memory, or into a journaled, resumable,
 # shardable file) and merges shards.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "run_model.h"
 
 const char *lp_model_name(lp_model_kind kind) {

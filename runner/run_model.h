@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One call runs either model on a scenario: what validate, paper, sweep and
  * bench share. */
 #ifndef LP_RUN_MODEL_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Parameter sweeps: a grid of scenarios (the product of --vary axes), each
  * point run by one or both models, one output row per point. Rows are kept as
  * text cells so that a sharded, resumed or merged sweep writes the same bytes

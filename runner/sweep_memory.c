@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A sweep held in memory: every point on a pool of threads, each with its
  * own reduced-model workspace, the rows kept by point (liblp's sweep jobs). */
 #include <pthread.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Joining a sweep's shards: their rows in point order, read row by row
  * (each shard is in point order) and merged like sorted runs; every point
  * must be there. */

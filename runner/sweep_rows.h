@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Sweep files (outputs, shards, journals) read one row at a time, so that a
  * resume or a merge holds a bounded number of rows whatever the file's size.
  * libcsv parses them, fed one line at a time: the byte offset after each

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The sweep's shard runner: a shard's points in parallel (OpenMP),
  * deterministic (rows in point order whatever the thread count) and
  * resumable.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Configures and builds one flavour: release (build/release) or asan
 # (build/asan, AddressSanitizer + UndefinedBehaviorSanitizer).
 set -eu

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The chain's free light-side string against the straight one the massive
 # preset assumes, over the massive-string grid (the experiment, lambda =
 # Ms / length, as lp study massive-string): per point the chain's arrest, how

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzzes the scenario loader and the trajectory CSV reader with libFuzzer
 # (clang, ASan + UBSan) for SECONDS each (default 60), starting from the
 # committed corpus in tests/fuzz/corpus/. A crash, leak, hang (10 s per input)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The multibody chain's drop at arrest at the report's four mass ratios
 # (scenarios/experiment.ini) with each hypothesis switch of issue 13 on alone
 # at its plausible default, then all together: results/multibody/hypotheses.md.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The table of scripts/hypotheses.sh: reads the runs' --json summaries and
 writes results/multibody/hypotheses.md on stdout.
     hypotheses_table.py WORK_DIR PAPER_TABLE_CSV "RATIOS"

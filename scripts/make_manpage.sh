@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # lp(1), made from the program itself: help2man reads `lp --help` and
 # `lp --version`, and a COMMANDS section holds `lp help CMD` for every
 # command, so that the page lists each option with its default and unit.

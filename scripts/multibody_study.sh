@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The multibody model's measured study: candidate configurations against the
 # analytic cases, segment length against the rod radius, the time step and
 # the rotary-inertia regularisation, convergence of the looping run, the

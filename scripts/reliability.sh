@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Regenerates results/reliability.md: what was thrown at the harness (fuzzed
 # inputs, randomized physics runs, output faults, memory checks) and what
 # survived. Usage: scripts/reliability.sh [FUZZ_SECONDS] [RANDOM_RUNS]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian packages the harness needs; skips what is already there.
 # Runs apt-get as root (directly, or through sudo).
 set -eu

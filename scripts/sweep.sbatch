@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A parameter sweep as a Slurm job array: array task K of N runs shard K/N of
 # `lp sweep` into DIR/partK.csv; `sweep.sbatch --merge` joins the parts.
 #

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The whole test suite: installs what is missing, builds the Release and the
 # ASan+UBSan flavours and runs ctest in both (the valgrind-labelled subset,
 # the Slurm one (label cluster) and the long chain fits (label long) in the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The main job: installs what is missing, builds, and runs a validation of the
 # default (experiment) scenario: both models, the divergence report, the plot.
 set -eu

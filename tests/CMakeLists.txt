@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Tests assert physics; docs/tests.md says where each expected value comes from.
 add_subdirectory(fuzz)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/multibody/CMakeLists.txt)
@@ -46,6 +47,9 @@ endforeach()
 # Every file the README, the docs or a comment names exists; every Markdown link resolves.
 add_test(NAME docs.paths COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths.py
                                  ${PROJECT_SOURCE_DIR})
+# LICENSE is the GPL 3, and every source file says GPL-3.0-or-later in an SPDX line.
+add_test(NAME docs.licence COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths.py
+                                   ${PROJECT_SOURCE_DIR} --licence)
 # Files as they arrive: a UTF-8 byte-order mark read past by every reader, a
 # Windows-style Tracker export fitted as the original, UTF-16 and NUL bytes refused.
 foreach(case scenario trajectory tracker drop_table utf16 nul)

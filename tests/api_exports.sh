@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # liblp exports exactly the functions include/lp/lp.h declares with LP_API:
 # every defined dynamic symbol (but the linker's own markers) must be
 # declared there, and every declared function must be exported.

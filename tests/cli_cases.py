@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The command line's cases, as one table: each runs lp in a fresh folder
 and checks its exit code, a pattern (an extended regular expression, as
 grep -E takes it) in a line of its stderr or stdout, and that a failed run

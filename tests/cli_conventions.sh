@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # lp's command-line conventions: --version; for every command, lp CMD --help
 # and lp help CMD print its usage and every option the option table declares
 # (lp __complete CMD); a misspelt option or command names the nearest one;

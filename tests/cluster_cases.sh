@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # lp sweep under a real Slurm: scripts/sweep.sbatch as a job array on a
 # one-node cluster (slurm-wlm and munge from Debian) that the test starts and
 # stops itself.

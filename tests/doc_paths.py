@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Every file of the repository that the README, the docs or a comment in the
-code names exists, no file points outside the repository, and every relative
-link of the Markdown resolves: paths
-that start with one of the repository's folders are checked against the
-tree, Markdown links against the file that holds them.
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The repository stands on its own. Every file of it that the README, the
+docs or a comment in the code names exists, no file points outside the
+repository, and every relative link of the Markdown resolves: paths that
+start with one of the repository's folders are checked against the tree,
+Markdown links against the file that holds them. With --licence: LICENSE is
+the GPL version 3, and every source file (C, Python, shell, Octave, CMake,
+the scenario files) says GPL-3.0-or-later in an SPDX line at its top.
 
-    doc_paths.py SOURCE_DIR"""
+    doc_paths.py SOURCE_DIR [--licence]"""
 import os
 import re
 import subprocess
@@ -39,8 +42,33 @@ def comments(path, text):
     return ""
 
 
+SPDX = "SPDX-License-Identifier: GPL-3.0-or-later"
+SOURCE = re.compile(r"\.(c|h|py|sh|bash|m|cmake|supp|sbatch|in)$|(^|/)CMakeLists\.txt$|"
+                    r"^scenarios/.*\.ini$|^\.ci/run$")
+
+
+def licence(root):
+    bad = []
+    text = open(os.path.join(root, "LICENSE"), encoding="utf-8").read()
+    if "GNU GENERAL PUBLIC LICENSE" not in text or "Version 3, 29 June 2007" not in text:
+        bad.append("LICENSE: not the GNU GPL version 3")
+    sources = [rel for rel in tracked(root) if SOURCE.search(rel) and
+               not rel.startswith(("build/", "tests/fuzz/corpus/"))]
+    for rel in sources:
+        with open(os.path.join(root, rel), encoding="utf-8") as f:
+            head = [f.readline() for _ in range(3)]
+        if not any(SPDX in line for line in head):
+            bad.append("%s: no SPDX line (%s) in its first lines" % (rel, SPDX))
+    for line in bad:
+        print("licence:", line)
+    print("licence: %d source files, %d without the licence" % (len(sources), len(bad)))
+    return 1 if bad else 0
+
+
 def main():
     root = sys.argv[1]
+    if sys.argv[2:] == ["--licence"]:
+        return licence(root)
     missing = []
     for rel in tracked(root):
         path = os.path.join(root, rel)

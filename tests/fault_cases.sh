@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Output faults: a full disk (a 16 KiB tmpfs), a read-only file system and a
 # sweep stopped by SIGTERM. Each must give a clear error (exit 2), leave no
 # partial or temporary file, and leave an earlier result untouched.

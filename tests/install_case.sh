@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # cmake --install into a temporary prefix, then from there: the layout (lp,
 # liblp with its SONAME, the header, pkg-config and CMake files, the Python
 # package, the data, the man page and the completion), the installed lp

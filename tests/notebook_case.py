@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """examples/fit_your_video.ipynb runs from a clean kernel (nbconvert
 --execute, in a scratch folder), shows its figures, and prints the CLI's
 numbers: the fit's values and errors as `lp fit --json` gives them, the

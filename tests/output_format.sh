@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # lp reduced writes docs/design.md's trajectory columns in order and a JSON summary
 # that a JSON parser (python3's) accepts, with the drop equal to the CSV's,
 # and the file permissions fopen would give (0666 less the umask).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every command that writes files checks that it can write them before its
 # first step (lp_output_probe): with one output unwritable it exits 2 naming
 # it, writes none of its other outputs, and has not started its run. Runs

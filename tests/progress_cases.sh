@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Progress that fits where it goes: with stderr a file, lp fit, uncertainty,
 # sweep, study and bench write no carriage return (no redrawn line), and on a
 # terminal (script(1)'s pseudo-terminal) they draw one; --quiet silences it.

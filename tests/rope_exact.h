@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Exact motion of a uniform heavy rope over a rod, both sides hanging straight
  * down (the Atwood drape, wrap pi): the expected values of the massive-string
  * tests of both models (test_reduced_massive.c, multibody/test_mb_heavy.c).

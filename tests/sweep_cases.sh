@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # lp sweep's promises, each checked against an unsharded, uninterrupted,
 # single-thread run of the same grid (byte for byte):
 #   threads   1 and 2 threads give the same file (reduced; threads_multibody: the chain)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp animate's frames against the trajectories they draw: the frame count
  * from the frame rate, slow motion and window; the bobs' pixels where the
  * view's transform puts the trajectory's positions at frames that fall on

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp compare on trajectories with known answers: identical files, a constant
  * offset, a phase shift of a sine (RMS sqrt(2)|sin(phi/2)|, max 2|sin(phi/2)|),
  * the same circular path at a time delay (time-matched distance 2R sin(phi/2),

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* lp fit recovers known parameters from synthetic noisy data: each model
  * makes data at known parameter values, Gaussian noise of a known sigma is
  * added (GSL's generator, one seed per dataset), the data go to a file in

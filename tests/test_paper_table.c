@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The published simulation column against the printed script. Expected values:
  * the report's table (reference/paper_table.csv) and GNU Octave's ode45 on our
  * transcription of the script (tests/fixtures/paper_table_octave.csv).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Randomized multibody runs (small N, short times) across and beyond the
  * valid ranges: each ends with code 0, finite output and the chain within its
  * bounds (joint gaps under max_stretch of the length, rod penetration under the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Randomized reduced-model runs across and beyond the valid ranges: masses
  * over four decades (and some zero or negative), mu 0..1.5 (and negative), rod
  * radius 1e-5..1e-2 m (and zero), theta0 over and past the full circle, t_end

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The shipped scenario files say exactly what the built-in scenarios are, so
  * that a user editing a copy starts from the same numbers. */
 #include <string.h>

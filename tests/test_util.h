@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Minimal assertions for the physics tests: each failure prints the expected
  * value, where it comes from, and what we got. */
 #ifndef LP_TEST_UTIL_H

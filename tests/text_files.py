@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Files as they arrive: every reader of user files takes a leading UTF-8
 byte-order mark (Excel's "CSV UTF-8", Windows Notepad) and gives exactly
 what the same file without it gives; a Windows-style Tracker export (mark,

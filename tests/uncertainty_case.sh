@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # lp uncertainty's Monte Carlo against linear propagation: at sigmas small
 # enough for the drop to be linear in the inputs (rod.mu 0.002, L 2 mm, m
 # 1% normal; theta0 0.01 rad uniform), the sample standard deviation of 4000

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs a command under valgrind memcheck in a fresh directory: any invalid
 # access, use of uninitialised memory or definite leak fails (exit 99).
 set -u

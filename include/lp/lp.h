@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* liblp: the looping-pendulum harness as a library. The same code as the
  * `lp` command: build a scenario from a file and --set strings, run the
  * reduced model or the multibody chain into a trajectory and a summary,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The looping-pendulum harness from Python, on liblp (the library `lp` runs on).
 
     import looping_pendulum as lp

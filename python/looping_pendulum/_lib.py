@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """ctypes declarations of liblp's C API (include/lp/lp.h).
 
 ctypes releases the GIL for the length of every call into the library, so

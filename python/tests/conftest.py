@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Shared fixtures: the lp executable the package is compared with (LP_CLI),
 the source tree these tests lie in, and LP_PYTEST_QUICK=1 to skip the long runs
 (the installed-prefix pass of the test command)."""

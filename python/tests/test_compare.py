@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """compare(): the report lp compare --json writes."""
 import json
 

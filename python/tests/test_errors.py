@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input and failed runs raise with the CLI's message and exit code."""
 import pytest
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """keys(): what lp keys lists."""
 import re
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The README's Python example runs as printed (both models, compare, plot)."""
 import os
 import re

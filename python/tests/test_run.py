@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """run(): the CLI's numbers, bytes and summary, from the same scenario."""
 import filecmp
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """sweep(): lp sweep's rows as arrays."""
 import csv
 import math

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Runs release the GIL: two chain runs in threads while the main thread
 keeps ticking (a loop with 1 ms sleeps). If a run held the GIL, the main
 thread could not execute a line for as long as a run lasts; the largest gap

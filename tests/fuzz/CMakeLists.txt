@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzz targets: replayed over the committed corpus in every build; with
 # LP_FUZZ (clang) also built as libFuzzer binaries for scripts/fuzz.sh.
 foreach(target fuzz_scenario fuzz_csv)

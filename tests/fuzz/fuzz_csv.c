@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the trajectory CSV reader of lp compare. Properties: no
  * crash, leak or hang; a rejection is code 2 with a message; an accepted file
  * has the required columns, finite values and increasing time, and compared

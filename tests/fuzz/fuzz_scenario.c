@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the scenario loader. The input is INI text, optionally
  * followed by a line "--" and one --set assignment per line. Properties: no
  * crash, leak or hang; the result is 0 or 2; a rejection always says why. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Runs a libFuzzer target once per file given, so that the committed corpus
  * (seeds and past findings) is replayed by every build's ctest, not only by
  * the clang fuzzing build. */

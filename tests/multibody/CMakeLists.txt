@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Multibody model tests: physics against values from mechanics (mb_cases.c),
 # the release geometry, bad input and blow-ups through the CLI. mb_check.c:
 # the failure count and set-up steps the test executables share.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # lp multibody writes docs/design.md's required columns in order, then its extras,
 # one row per output time, and a JSON summary.
 set -u

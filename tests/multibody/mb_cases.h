@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The multibody model's validation cases, shared by the ctest executables and
  * the study driver (mb_study). Each case builds its scenario from the report's
  * experiment (lp_scenario_default_experiment), the case's own geometry, then

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The chain's free light-side string against the straight string the reduced
  * massive preset assumes (reduced_model/reduced_massive.c, A4). Runs the chain
  * on a scenario (the experiment, then "section.key=value" overrides) and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The multibody study's driver: runs the validation cases, the looping runs
  * and the cost measurements for one configuration and prints markdown table
  * rows (scripts/multibody_study.sh assembles them into results/multibody/).

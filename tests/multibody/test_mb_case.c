@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One validation case as a test: tests/multibody/mb_cases.c runs it, the
  * expected value comes from mechanics (see each case's note). Extra
  * arguments are "section.key=value" overrides (smaller N or larger dt for the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The chain with a heavy string, against the same exact results as the
  * reduced massive preset (tests/rope_exact.h): the chain's handling of a
  * string whose own weight and inertia drive the motion.

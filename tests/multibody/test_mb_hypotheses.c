@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The multibody model's hypothesis switches (issue 13), each against an
  * analytic case: air drag (core/drag.h, mb_drag.c), the elastic string
  * (mb_elastic.c), the bent release (mb_release.c) and the thickness of the

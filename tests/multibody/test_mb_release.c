@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The multibody model's pure pieces: the release drape (geometry only, no
  * ODE), both chains' bodies at release, the polygon friction coefficient, the friction bound and
  * the angle helpers. Expected values from geometry and the capstan law. */

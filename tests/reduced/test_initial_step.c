@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The Dormand-Prince integrator's starting step (lp_rk_initial_step) against
  * SciPy's implementation of the same algorithm (Hairer, Norsett & Wanner,
  * Solving ODEs I, II.4): tests/fixtures/initial_step_scipy.py ->

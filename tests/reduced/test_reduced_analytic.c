@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Analytic limits of the reduced model, each expected value from mechanics:
  * - g = 0: eq. 6 conserves l^2 theta_dot while l changes;
  * - heavy bob held, r -> 0: a physical pendulum (rod-like string Ms + point m),

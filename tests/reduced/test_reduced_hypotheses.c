@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The reduced model's counterparts of the chain's hypothesis switches, against
  * analytic cases:
  *   air.drag, heavy side: the Atwood drape at mu = 0 with a massless string

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Analytic checks of the massive preset (reduced_model/reduced_massive.c),
  * each expected value from mechanics, none from the model's output:
  * - a uniform rope over a frictionless rod, no bobs: x'' = (2 g / S) x, so

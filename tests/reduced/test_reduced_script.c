@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* paper-code reproduces an independent integration of the published script:
  * GNU Octave's ode45 on our own transcription of its equations
  * (tests/fixtures/paper_code_octave.m -> paper_code_octave.csv), over eight

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The reduced model's forward sensitivities (CVODES, with the jump
  * conditions at the heavy bob's stop and stick-slip events) against central
  * finite differences of the same model at tight tolerances: the arrest drop,
