@@ -393,23 +393,29 @@ static int solve_accelerations(const lp_reduced_params *p, lp_heavy_mode mode, c
   return 0;
 }
 
-/* accelerations with the run's memo of the last state solved (p->memo, when
- * the run loop gives one): the root functions ask for the tension at the
+/* accelerations with the run's memo of the last states solved (p->links_memo,
+ * when the run loop gives one): the root functions ask for the tension at the
  * state the integrator has just evaluated the right-hand side at (Dormand-
- * Prince's last stage is its step's end), and while the heavy bob is stuck
- * the hold margins ask again. */
+ * Prince's last stage is its step's end), at an output time the root check,
+ * the tracker and the row each ask at the same interpolated state, and while
+ * the heavy bob is stuck the hold margins ask again. The solve is a pure
+ * function of the state, the mode and the layer, so a kept solution is the
+ * one a new solve would give, to the bit. */
 static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const double *s,
                          double *acc, double *tension_light) {
   lp_links_memo *memo = p->links_memo;
   const int K = p->links, n = lp_links_state_size(p);
   if (p->heavy_fixed)
     mode = LP_HEAVY_STUCK;
-  if (memo && memo->valid && memo->mode == mode &&
-      memcmp(memo->state, s, (size_t)n * sizeof *s) == 0) {
-    memcpy(acc, memo->acc, (size_t)(K + 1) * sizeof *acc);
-    if (tension_light)
-      *tension_light = memo->tension_light;
-    return 0;
+  for (int k = 0; memo && k < memo->count; k++) {
+    const struct lp_links_solution *e = &memo->entry[k];
+    if (e->mode == mode && e->layer == p->layer &&
+        memcmp(e->state, s, (size_t)n * sizeof *s) == 0) {
+      memcpy(acc, e->acc, (size_t)(K + 1) * sizeof *acc);
+      if (tension_light)
+        *tension_light = e->tension_light;
+      return 0;
+    }
   }
   double tr;
   if (solve_accelerations(p, mode, s, acc, &tr) != 0)
@@ -417,11 +423,15 @@ static int accelerations(const lp_reduced_params *p, lp_heavy_mode mode, const d
   if (tension_light)
     *tension_light = tr;
   if (memo) {
-    memo->valid = 1;
-    memo->mode = mode;
-    memcpy(memo->state, s, (size_t)n * sizeof *s);
-    memcpy(memo->acc, acc, (size_t)(K + 1) * sizeof *acc);
-    memo->tension_light = tr;
+    struct lp_links_solution *e = &memo->entry[memo->next];
+    e->mode = mode;
+    e->layer = p->layer;
+    memcpy(e->state, s, (size_t)n * sizeof *s);
+    memcpy(e->acc, acc, (size_t)(K + 1) * sizeof *acc);
+    e->tension_light = tr;
+    memo->next = (memo->next + 1) % LP_LINKS_MEMO_SIZE;
+    if (memo->count < LP_LINKS_MEMO_SIZE)
+      memo->count++;
   }
   return 0;
 }

@@ -392,7 +392,7 @@ static int run_setup(run *r) {
   c->v = lp_reduced_variant_of(sc->reduced.preset);
   c->v->params_from(sc, &c->p);
   if (c->v == &lp_variant_links) {
-    c->links_memo.valid = 0;
+    c->links_memo.count = c->links_memo.next = 0;
     c->p.links_memo = &c->links_memo;
   }
   c->wound_length = sc->reduced.wound_free_length;

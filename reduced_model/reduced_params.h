@@ -61,16 +61,24 @@ typedef struct lp_reduced_params {
 
 void lp_reduced_params_from(const lp_scenario *sc, lp_reduced_params *p);
 
-/* Preset links: the last state its equations were solved at, and the
- * solution (reduced_links.c), so that the run's root functions do not solve
- * again at the state the integrator has just evaluated. The run loop owns one
- * a run; mutable through the parameters' pointer. */
+/* Preset links: the last few states its equations were solved at, and the
+ * solutions (reduced_links.c), so that the run's root functions and its
+ * output do not solve again at a state the integrator or the loop has just
+ * solved at: the step's last stage, the output time's interpolated state
+ * (asked by the root check, the tracker and the row in turn) and the hold
+ * margins while the heavy bob is stuck. The run loop owns one a run; mutable
+ * through the parameters' pointer. A solution is kept with its mode and
+ * layer, the discrete state it was solved in. */
+#define LP_LINKS_MEMO_SIZE 4
 typedef struct lp_links_memo {
-  int valid;
-  lp_heavy_mode mode;
-  double state[LP_REDUCED_MAXSTATE];
-  double acc[LP_REDUCED_MAXSTATE / 2];
-  double tension_light;
+  int count, next; /* entries held, the one to overwrite next */
+  struct lp_links_solution {
+    lp_heavy_mode mode;
+    int layer;
+    double state[LP_REDUCED_MAXSTATE];
+    double acc[LP_REDUCED_MAXSTATE / 2];
+    double tension_light;
+  } entry[LP_LINKS_MEMO_SIZE];
 } lp_links_memo;
 
 /* sigma = pi + theta (eq. 20). */
