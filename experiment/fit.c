@@ -135,19 +135,26 @@ static double now_seconds(void) {
 
 /* Covariance of the parameters from the weighted Jacobian Jw (n x np) by its
  * singular values: C = V S^-2 V^T; directions with singular values below
- * 1e-10 of the largest are undetermined (their parameters' errors infinite). */
+ * 1e-10 of the largest are undetermined (their parameters' errors infinite).
+ * The rank, or -1 when GSL's matrices cannot be had (out of memory) or its
+ * SVD fails. */
 static int covariance(const double *Jw, size_t n, int np, double C[][LP_FIT_MAX_PARAMS],
                       int *undetermined) {
   gsl_matrix *A = gsl_matrix_alloc(n, (size_t)np);
   gsl_matrix *V = gsl_matrix_alloc((size_t)np, (size_t)np);
   gsl_vector *S = gsl_vector_alloc((size_t)np), *work = gsl_vector_alloc((size_t)np);
+  if (!A || !V || !S || !work) {
+    gsl_matrix_free(A), gsl_matrix_free(V), gsl_vector_free(S), gsl_vector_free(work);
+    return -1;
+  }
   for (size_t k = 0; k < n; k++)
     for (int j = 0; j < np; j++)
       gsl_matrix_set(A, k, (size_t)j, Jw[k * (size_t)np + (size_t)j]);
-  int rank = 0;
+  int rank = -1;
   for (int j = 0; j < np; j++)
     undetermined[j] = 0;
   if (gsl_linalg_SV_decomp(A, V, S, work) == GSL_SUCCESS) {
+    rank = 0;
     double smax = gsl_vector_get(S, 0);
     for (int a = 0; a < np; a++)
       for (int b = 0; b < np; b++)
@@ -285,6 +292,12 @@ static int run_starts(fit_ctx *c, const double *theta0, const lp_fit_options *op
   gsl_multifit_nlinear_workspace *w =
       gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fpar, n, (size_t)np);
   gsl_vector *u = gsl_vector_alloc((size_t)np);
+  if (!w || !u) {
+    gsl_vector_free(u);
+    gsl_multifit_nlinear_free(w);
+    lp_fail(&c->err, LP_SIM_FAILED, "out of memory for GSL's least-squares workspace");
+    return -1;
+  }
   int nstarts = opt->starts < 1                   ? 1
                 : opt->starts > LP_FIT_MAX_STARTS ? LP_FIT_MAX_STARTS
                                                   : opt->starts;
@@ -307,13 +320,16 @@ static int run_starts(fit_ctx *c, const double *theta0, const lp_fit_options *op
 }
 
 /* The standard errors and correlations from the weighted Jacobian; without
- * stated sigmas the residuals' rms scales them. */
-static void parameter_errors(const lp_fit_model *fm, const double *Jw, double ssr,
-                             lp_fit_result *res) {
+ * stated sigmas the residuals' rms scales them. -1 when the covariance
+ * cannot be had (out of memory, or GSL's SVD failed). */
+static int parameter_errors(const lp_fit_model *fm, const double *Jw, double ssr,
+                            lp_fit_result *res) {
   const int np = fm->np;
   double C[LP_FIT_MAX_PARAMS][LP_FIT_MAX_PARAMS];
   int undetermined[LP_FIT_MAX_PARAMS];
   res->rank = covariance(Jw, fm->data->n, np, C, undetermined);
+  if (res->rank < 0)
+    return -1;
   double scale2 = res->sigma_estimated ? ssr / res->dof : 1.0;
   for (int a = 0; a < np; a++) {
     res->error[a] = undetermined[a] ? INFINITY : sqrt(C[a][a] * scale2);
@@ -323,6 +339,7 @@ static void parameter_errors(const lp_fit_model *fm, const double *Jw, double ss
       res->corr[a][b2] =
           undetermined[a] || undetermined[b2] ? NAN : C[a][b2] / sqrt(C[a][a] * C[b2][b2]);
   }
+  return 0;
 }
 
 /* The best start's answer. One more model run there: GSL's Jacobian is in
@@ -356,7 +373,10 @@ static int report_answer(fit_ctx *c, const lp_fit_start *b, lp_fit_result *res, 
   res->dof = (int)n - np;
   res->sigma_scale = sqrt(ssr / res->dof);
   res->p_value = res->sigma_estimated ? NAN : gsl_cdf_chisq_Q(ssr, res->dof);
-  parameter_errors(fm, c->J, ssr, res);
+  if (parameter_errors(fm, c->J, ssr, res) != 0)
+    return lp_fail(err, LP_SIM_FAILED,
+                   "the parameters' covariance failed (out of memory, or GSL's SVD of the "
+                   "Jacobian did not converge)");
   return LP_OK;
 }
 

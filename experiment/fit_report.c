@@ -386,14 +386,19 @@ int lp_fit_plot(const char *path, const lp_fit_model *fm, const lp_fit_result *r
   p.mx = malloc(n * sizeof *p.mx), p.my = malloc(n * sizeof *p.my);
   p.rx = malloc(n * sizeof *p.rx), p.ry = malloc(n * sizeof *p.ry);
   p.tx = malloc((nt + 1) * sizeof *p.tx), p.ty = malloc((size_t)nq * (nt + 1) * sizeof *p.ty);
-  for (size_t r = 0; r < nt; r++)
+  int rc = p.x && p.y && p.e && p.mx && p.my && p.rx && p.ry && p.tx && p.ty
+               ? LP_OK
+               : lp_fail(err, LP_SIM_FAILED, "%s: out of memory for the fit's plot", path);
+  for (size_t r = 0; rc == LP_OK && r < nt; r++)
     p.tx[r] = lp_traj_at(&p.traj, r, LP_COL_T) + t0; /* the data's clock */
-  for (int i = 0; i < nq; i++)
-    add_quantity_panel(&p, &q[i], i);
-  add_residual_panel(&p);
-  int cols = p.npanels <= 2 ? p.npanels : 2;
-  int rows = (p.npanels + cols - 1) / cols;
-  int rc = lp_plot_write(path, p.panels, (size_t)p.npanels, cols, 640 * cols, 460 * rows, err);
+  if (rc == LP_OK) {
+    for (int i = 0; i < nq; i++)
+      add_quantity_panel(&p, &q[i], i);
+    add_residual_panel(&p);
+    int cols = p.npanels <= 2 ? p.npanels : 2;
+    int rows = (p.npanels + cols - 1) / cols;
+    rc = lp_plot_write(path, p.panels, (size_t)p.npanels, cols, 640 * cols, 460 * rows, err);
+  }
   free(p.x), free(p.y), free(p.e), free(p.mx), free(p.my);
   free(p.rx), free(p.ry), free(p.tx), free(p.ty);
   lp_traj_free(&p.traj);
