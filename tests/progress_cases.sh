@@ -24,7 +24,13 @@ if grep -q $'\r' err.txt out.txt; then
 fi
 echo "ok   stderr to a file: no carriage return ($(wc -l < err.txt) plain lines)"
 rm -rf u s.csv st b
-if command -v script > /dev/null; then
+# The terminal half needs script(1) and a pseudo-terminal to give it (a chroot
+# without /dev/pts has none): without them only the file half is checked.
+if ! command -v script > /dev/null; then
+  echo "skip on a terminal: no script(1)"
+elif ! script -qec true /dev/null > /dev/null 2>&1; then
+  echo "skip on a terminal: script(1) cannot open a pseudo-terminal here"
+else
   quoted=$(printf '%q ' "$lp" "${args[@]}")
   script -qec "$quoted > /dev/null" /dev/null > tty.txt 2>&1 || fail "on a terminal: exit $?"
   label="lp $case"
