@@ -25,10 +25,15 @@ HASH_COMMENT = re.compile(r"#[^\n]*")
 
 
 def tracked(root):
-    out = subprocess.run(["git", "-C", root, "ls-files"], capture_output=True, text=True)
-    files = out.stdout.split() if out.returncode == 0 else []
-    if not files:  # not a checkout (a tarball): every file under the root
-        for d, _, names in os.walk(root):
+    try:
+        out = subprocess.run(["git", "-C", root, "ls-files"], capture_output=True, text=True)
+        files = out.stdout.split() if out.returncode == 0 else []
+    except OSError:  # no git on this machine
+        files = []
+    if not files:  # not a checkout (a tarball) or no git: every file under the root but builds
+        for d, dirs, names in os.walk(root):
+            dirs[:] = [x for x in dirs if x != ".git" and
+                       not (d == root and x.startswith("build"))]
             files += [os.path.relpath(os.path.join(d, n), root) for n in names]
     return files
 
