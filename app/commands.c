@@ -449,10 +449,10 @@ const lp_command lp_cmd_study = {
     .synopsis = "mass-ratio|massive-string [--out-dir DIR] [--threads N] [--resume] "
                 "[--set SECTION.KEY=VALUE]...",
     .about = "mass-ratio: the drop against M/m from 4 to 40, both models on the report's "
-             "experiment, with its four measured points (about 7 minutes on 2 cores). "
+             "experiment, with its four measured points (about 4 minutes on 2 cores). "
              "massive-string: string mass from 0.01 m to 10 m (log) against M/m, the chain and "
-             "the reduced presets (about 15 minutes). lp study experiment is its own command "
-             "(lp study experiment --help).",
+             "the reduced presets (about 20 minutes on 2 cores). lp study experiment is its "
+             "own command (lp study experiment --help).",
     .opts = study_options,
     .nopts = sizeof study_options / sizeof study_options[0],
     .flags = LP_CMD_SETS,
