@@ -165,6 +165,17 @@ int lp_sweep_status_failed(const char *status) {
   return strcmp(status, "failed") == 0 || strcmp(status, "bad-input") == 0;
 }
 
+int lp_sweep_row_failed(char *const *cells, char *const *header, size_t ncols) {
+  static const char suffix[] = "_status";
+  const size_t ns = sizeof suffix - 1;
+  for (size_t c = 0; c < ncols; c++) {
+    size_t n = strlen(header[c]);
+    if (n > ns && strcmp(header[c] + n - ns, suffix) == 0 && lp_sweep_status_failed(cells[c]))
+      return 1;
+  }
+  return 0;
+}
+
 int lp_sweep_same_header(char **cells, size_t n, char *const *header, size_t ncols) {
   if (n != ncols)
     return 0;

@@ -47,6 +47,10 @@ int lp_row_write(FILE *fp, char *const *cells, size_t n);
 
 /* 1 if a sweep row's status cell says the point failed ("failed", "bad-input"). */
 int lp_sweep_status_failed(const char *status);
+/* 1 if any model's status cell of a row under header (the columns named
+ * *_status: the reduced model's, the chain's, each --also-preset's) says
+ * the point failed, as lp_sweep_run_point's return does. */
+int lp_sweep_row_failed(char *const *cells, char *const *header, size_t ncols);
 /* 1 if the row is exactly the header. */
 int lp_sweep_same_header(char **cells, size_t n, char *const *header, size_t ncols);
 /* The point index of a row of a sweep of npoints points (its "point" and

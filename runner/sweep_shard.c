@@ -130,7 +130,7 @@ static int scan_prefix(const lp_sweep *sw, const lp_shard *sh, const char *path,
                    "cannot resume from it",
                    path, r.row_line, i, *prefix < sh->count ? shard_point(sh, *prefix) : i);
     if (rc == LP_OK) {
-      *failed += lp_sweep_status_failed(cells[2 + sw->naxes]);
+      *failed += lp_sweep_row_failed(cells, sw->header, sw->ncols);
       (*prefix)++;
     }
     lp_row_free(cells, n);
@@ -220,7 +220,6 @@ typedef struct sweep_run {
 /* Writes the rows that are next in point order; under lock. */
 static void advance(sweep_run *s) {
   size_t before = s->next_write;
-  size_t status_col = 2 + s->sw->naxes;
   while (s->next_write < s->sh.count && s->buf.slot[s->next_write % s->buf.cap]) {
     char ***slot = &s->buf.slot[s->next_write % s->buf.cap];
     if (!s->stop && lp_row_write(s->partial, *slot, s->sw->ncols) != 0) {
@@ -228,7 +227,7 @@ static void advance(sweep_run *s) {
               strerror(errno));
       s->stop = 1;
     }
-    s->failed += lp_sweep_status_failed((*slot)[status_col]);
+    s->failed += lp_sweep_row_failed(*slot, s->sw->header, s->sw->ncols);
     lp_row_free(*slot, s->sw->ncols);
     *slot = NULL;
     s->next_write++;

@@ -66,6 +66,17 @@ case $case in
     grep -q '^0,4,-0.001,5,bad-input,.*rod radius must be > 0' f.csv || fail "bad point row"
     grep -q '^2,4,0.003,5,arrested,' f.csv || fail "good point row"
     grep -q "2 failed" out.txt || fail "the summary counts the failed points"
-    echo "ok: bad points recorded, good points run" ;;
+    # A point fails where any of its runs fails: here only the --also-preset's
+    # (paper winds fully at M = 0.4 kg, exit 3 alone; corrected ends wound).
+    "$lp" sweep --preset corrected --also-preset paper --set release.theta0=-1.5707963 \
+      --set rod.radius=0.003 --set release.free_length=0.15 --set run.t_end=0.6 \
+      --vary bobs.M=0.4,0.03 --out a.csv > out.txt || fail "the --also-preset sweep"
+    grep -q '^0,2,0.4,wound,.*,failed,' a.csv || fail "the point where only paper fails"
+    grep -q "1 failed" out.txt || fail "the summary counts a point whose --also-preset run failed"
+    # With --uncertain the sample columns come first; the count still finds the status.
+    "$lp" sweep --vary bobs.M=-0.01,0.03 --uncertain rod.mu=0.01 --samples 2 --out u.csv \
+      > out.txt || fail "the Monte Carlo sweep"
+    grep -q "2 failed" out.txt || fail "the summary counts the failed samples of a Monte Carlo sweep"
+    echo "ok: bad points recorded, good points run, a point failed where any of its runs failed" ;;
   *) fail "unknown case $case" ;;
 esac
