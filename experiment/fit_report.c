@@ -389,9 +389,9 @@ int lp_fit_plot(const char *path, const lp_fit_model *fm, const lp_fit_result *r
   int rc = p.x && p.y && p.e && p.mx && p.my && p.rx && p.ry && p.tx && p.ty
                ? LP_OK
                : lp_fail(err, LP_SIM_FAILED, "%s: out of memory for the fit's plot", path);
-  for (size_t r = 0; rc == LP_OK && r < nt; r++)
-    p.tx[r] = lp_traj_at(&p.traj, r, LP_COL_T) + t0; /* the data's clock */
   if (rc == LP_OK) {
+    for (size_t r = 0; r < nt; r++)
+      p.tx[r] = lp_traj_at(&p.traj, r, LP_COL_T) + t0; /* the data's clock */
     for (int i = 0; i < nq; i++)
       add_quantity_panel(&p, &q[i], i);
     add_residual_panel(&p);
